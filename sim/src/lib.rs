@@ -6,4 +6,11 @@
 //! does no UI and no recording: results leave it as plain data or through
 //! [`runner::FrameSink`].
 
+pub mod contact;
+pub mod control;
 pub mod ground_motion;
+pub mod obstacle;
+pub mod operator;
+pub mod runner;
+pub mod scenario;
+pub mod walking;

@@ -1,0 +1,73 @@
+//! The headless command line: `run`, `check`, `motion`, `schema` and `bench`.
+
+mod bench_command;
+mod check_command;
+mod motion_command;
+mod run_command;
+mod schema_command;
+
+use std::path::PathBuf;
+
+use quakesway_sim::ground_motion::GroundMotionError;
+use quakesway_sim::scenario::ScenarioError;
+
+/// Command-line arguments.
+#[derive(Debug, clap::Parser)]
+#[command(
+    name = "quakesway",
+    version,
+    about = "Operators in a room during a strong earthquake: who stands, who falls, who hits what, and how hard."
+)]
+pub struct Cli {
+    /// What to do; without one, the editor opens.
+    #[command(subcommand)]
+    pub command: Option<Command>,
+}
+
+/// The subcommands.
+#[derive(Debug, clap::Subcommand)]
+pub enum Command {
+    /// Run a scenario headless and write summary.json and timeseries.csv.
+    Run(run_command::RunArgs),
+    /// Check scenario or layout files and report every problem with its field.
+    Check {
+        /// Scenario or layout files (RON, or JSON for .json).
+        #[arg(required = true)]
+        files: Vec<PathBuf>,
+    },
+    /// Describe ground-motion records: rate, duration, peaks, trigger time, JMA intensity.
+    Motion(motion_command::MotionArgs),
+    /// Print the JSON Schema of scenario and layout files.
+    Schema {
+        /// Which document: scenario, layout, or both (the default).
+        #[arg(value_enum, default_value_t = schema_command::Which::Both)]
+        which: schema_command::Which,
+    },
+    /// Measure operator-steps per second on one thread.
+    Bench(bench_command::BenchArgs),
+}
+
+/// Runs the command line.
+pub fn run(cli: Cli) -> anyhow::Result<()> {
+    match cli.command {
+        None => anyhow::bail!("the editor is not built into this binary yet; see `quakesway --help`"),
+        Some(Command::Run(args)) => run_command::run(&args),
+        Some(Command::Check { files }) => check_command::run(&files),
+        Some(Command::Motion(args)) => motion_command::run(&args),
+        Some(Command::Schema { which }) => schema_command::run(which),
+        Some(Command::Bench(args)) => bench_command::run(&args),
+    }
+}
+
+/// Marks an error as the user's input being wrong, for exit code 2.
+#[derive(Debug, thiserror::Error)]
+#[error("{0}")]
+pub struct InvalidInput(pub String);
+
+/// 2 for invalid input (a bad scenario, layout or record), 1 for anything else.
+pub fn exit_code(err: &anyhow::Error) -> u8 {
+    let invalid = err
+        .chain()
+        .any(|cause| cause.is::<ScenarioError>() || cause.is::<GroundMotionError>() || cause.is::<InvalidInput>());
+    if invalid { 2 } else { 1 }
+}

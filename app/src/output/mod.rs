@@ -1,0 +1,11 @@
+//! Run outputs: atomic files, `summary.json`, `timeseries.csv`, the text summary and the progress bar.
+
+mod atomic_file;
+mod progress;
+mod text_summary;
+mod timeseries_sink;
+
+pub use atomic_file::{AtomicFile, write_atomically};
+pub use progress::RunProgress;
+pub use text_summary::text_summary;
+pub use timeseries_sink::TimeseriesSink;

@@ -1,0 +1,341 @@
+use glam::DVec3;
+
+use super::{
+    ActiveContact, ContactBody, ContactEvent, ContactEventKind, ContactKey, ContactLaw, ContactParams, NeighbourGrid,
+    ParticleId, Posture,
+};
+use crate::obstacle::ObstacleSet;
+use crate::operator::ParticleKind;
+
+/// The history a contact carries from step to step.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct ContactRecord {
+    key: ContactKey,
+    spring_m: DVec3,
+    started_secs: f64,
+    peak_force_n: f64,
+    peak_secs: f64,
+}
+
+/// A contact found in this step, before its force.
+#[derive(Clone, Copy, Debug)]
+struct Touch {
+    key: ContactKey,
+    overlap_m: f64,
+    normal: DVec3,
+    point_m: DVec3,
+    v_rel_m_s: DVec3,
+    law: ContactLaw,
+}
+
+/// Forces of every contact in one step, per operator and particle.
+#[derive(Clone, Debug, Default)]
+pub struct ContactForces {
+    /// Body-body and body-obstacle forces, N, floor frame: `[operator][particle]`.
+    pub body_n: Vec<[DVec3; 3]>,
+    /// Floor impact forces, N, floor frame.
+    pub floor_n: Vec<[DVec3; 3]>,
+    /// Every contact active in this step, in key order.
+    pub active: Vec<ActiveContact>,
+    /// Contacts that began or ended in this step, in key order.
+    pub events: Vec<ContactEvent>,
+}
+
+/// All contacts of a scenario: neighbour lists refreshed as the particles
+/// move, and each contact's history keyed by its identity (MODEL.md §4).
+#[derive(Debug)]
+pub struct ContactSet {
+    params: ContactParams,
+    skin_m: f64,
+    grid: NeighbourGrid,
+    pairs: Vec<(ParticleId, ParticleId)>,
+    obstacle_candidates: Vec<(ParticleId, u32)>,
+    listed_at_m: Vec<[DVec3; 3]>,
+    records: Vec<ContactRecord>,
+    touches: Vec<Touch>,
+    scratch: Vec<usize>,
+}
+
+impl ContactSet {
+    /// How far beyond touching the neighbour lists look, m. The lists are
+    /// rebuilt once any particle has moved half of this, so no contact can
+    /// be missed in between.
+    pub const SKIN_M: f64 = 0.05;
+
+    /// An empty contact set with the given law.
+    pub fn new(params: ContactParams) -> Self {
+        Self {
+            params,
+            skin_m: Self::SKIN_M,
+            grid: NeighbourGrid::default(),
+            pairs: Vec::new(),
+            obstacle_candidates: Vec::new(),
+            listed_at_m: Vec::new(),
+            records: Vec::new(),
+            touches: Vec::new(),
+            scratch: Vec::new(),
+        }
+    }
+
+    /// The contact law parameters.
+    pub fn params(&self) -> &ContactParams {
+        &self.params
+    }
+
+    /// Finds this step's contacts and their forces for the state the bodies
+    /// are in, updating every contact's history (MODEL.md §4).
+    pub fn step(
+        &mut self,
+        bodies: &[ContactBody],
+        obstacles: &ObstacleSet,
+        time_secs: f64,
+        dt_secs: f64,
+        out: &mut ContactForces,
+    ) {
+        out.body_n.clear();
+        out.body_n.resize(bodies.len(), [DVec3::ZERO; 3]);
+        out.floor_n.clear();
+        out.floor_n.resize(bodies.len(), [DVec3::ZERO; 3]);
+        out.active.clear();
+        out.events.clear();
+        if self.lists_are_stale(bodies) {
+            self.rebuild_lists(bodies, obstacles);
+        }
+        self.detect(bodies, obstacles);
+
+        let mut previous = std::mem::take(&mut self.records);
+        previous.sort_unstable_by_key(|r| r.key);
+        let mut old = previous.iter().peekable();
+        let mut records = Vec::with_capacity(self.touches.len());
+        for touch in &self.touches {
+            while let Some(r) = old.next_if(|r| r.key < touch.key) {
+                out.events.push(ended(r, time_secs));
+            }
+            let mut record = match old.next_if(|r| r.key == touch.key) {
+                Some(r) => *r,
+                None => {
+                    out.events.push(ContactEvent {
+                        secs: time_secs,
+                        key: touch.key,
+                        kind: ContactEventKind::Started,
+                        point_m: touch.point_m,
+                    });
+                    ContactRecord {
+                        key: touch.key,
+                        spring_m: DVec3::ZERO,
+                        started_secs: time_secs,
+                        peak_force_n: 0.0,
+                        peak_secs: time_secs,
+                    }
+                }
+            };
+            let force = touch.law.force(
+                touch.overlap_m,
+                touch.normal,
+                touch.v_rel_m_s,
+                dt_secs,
+                &mut record.spring_m,
+            );
+            let total = force.total_n();
+            let magnitude = total.length();
+            if magnitude > record.peak_force_n {
+                record.peak_force_n = magnitude;
+                record.peak_secs = time_secs;
+            }
+            records.push(record);
+            let a = touch.key.first();
+            match touch.key {
+                ContactKey::Pair(_, b) => {
+                    out.body_n[a.operator as usize][a.kind.index()] += total;
+                    out.body_n[b.operator as usize][b.kind.index()] -= total;
+                }
+                ContactKey::Obstacle(..) => out.body_n[a.operator as usize][a.kind.index()] += total,
+                ContactKey::Floor(_) => out.floor_n[a.operator as usize][a.kind.index()] += total,
+            }
+            out.active.push(ActiveContact {
+                key: touch.key,
+                point_m: touch.point_m,
+                normal: touch.normal,
+                overlap_m: touch.overlap_m,
+                force_n: total,
+                sliding: force.sliding,
+            });
+        }
+        for r in old {
+            out.events.push(ended(r, time_secs));
+        }
+        self.records = records;
+    }
+
+    fn lists_are_stale(&self, bodies: &[ContactBody]) -> bool {
+        if self.listed_at_m.len() != bodies.len() {
+            return true;
+        }
+        let limit = (0.5 * self.skin_m) * (0.5 * self.skin_m);
+        bodies.iter().zip(&self.listed_at_m).any(|(body, listed)| {
+            body.position_m
+                .iter()
+                .zip(listed)
+                .any(|(p, q)| p.distance_squared(*q) > limit)
+        })
+    }
+
+    fn rebuild_lists(&mut self, bodies: &[ContactBody], obstacles: &ObstacleSet) {
+        self.grid.candidate_pairs(bodies, self.skin_m, &mut self.pairs);
+        self.obstacle_candidates.clear();
+        if !obstacles.is_empty() {
+            for (op, body) in bodies.iter().enumerate() {
+                if body.posture == Posture::Down {
+                    continue;
+                }
+                for kind in ParticleKind::ALL {
+                    let k = kind.index();
+                    self.scratch.clear();
+                    obstacles.candidates_near(body.position_m[k], body.radius_m[k] + self.skin_m, &mut self.scratch);
+                    let id = ParticleId {
+                        operator: op as u32,
+                        kind,
+                    };
+                    self.obstacle_candidates
+                        .extend(self.scratch.iter().map(|&o| (id, o as u32)));
+                }
+            }
+        }
+        self.listed_at_m.clear();
+        self.listed_at_m.extend(bodies.iter().map(|b| b.position_m));
+    }
+
+    fn detect(&mut self, bodies: &[ContactBody], obstacles: &ObstacleSet) {
+        self.touches.clear();
+        let p = &self.params;
+        for &(a, b) in &self.pairs {
+            let (body_a, body_b) = (&bodies[a.operator as usize], &bodies[b.operator as usize]);
+            let (ka, kb) = (a.kind.index(), b.kind.index());
+            let r = body_a.position_m[ka] - body_b.position_m[kb];
+            let reach = body_a.radius_m[ka] + body_b.radius_m[kb];
+            let d2 = r.length_squared();
+            if !(d2 < reach * reach) || d2 == 0.0 {
+                continue;
+            }
+            let distance = d2.sqrt();
+            let normal = r / distance;
+            let mass_a = mass(body_a, ka);
+            let mass_b = mass(body_b, kb);
+            let mass_kg = if mass_a.is_infinite() {
+                mass_b
+            } else if mass_b.is_infinite() {
+                mass_a
+            } else {
+                mass_a * mass_b / (mass_a + mass_b)
+            };
+            let (sa, sb) = (p.stiffness(a.kind), p.stiffness(b.kind));
+            let law = ContactLaw::for_pair(
+                sa.normal_n_per_m,
+                sa.normal_n_per_m * sa.tangential_ratio,
+                sb.normal_n_per_m,
+                sb.normal_n_per_m * sb.tangential_ratio,
+                mass_kg,
+                &p.body_body,
+            );
+            self.touches.push(Touch {
+                key: ContactKey::Pair(a, b),
+                overlap_m: reach - distance,
+                normal,
+                point_m: body_b.position_m[kb] + normal * body_b.radius_m[kb],
+                v_rel_m_s: body_b.velocity_m_s[kb] - body_a.velocity_m_s[ka],
+                law,
+            });
+        }
+        for &(a, obstacle) in &self.obstacle_candidates {
+            let body = &bodies[a.operator as usize];
+            let k = a.kind.index();
+            let Some(c) = obstacles.sphere_contact(obstacle as usize, body.position_m[k], body.radius_m[k]) else {
+                continue;
+            };
+            let s = p.stiffness(a.kind);
+            let law = ContactLaw::new(
+                s.normal_n_per_m,
+                s.normal_n_per_m * s.tangential_ratio,
+                body.apparent_mass_kg[k],
+                &p.body_obstacle,
+            );
+            self.touches.push(Touch {
+                key: ContactKey::Obstacle(a, obstacle),
+                overlap_m: c.overlap_m,
+                normal: c.normal,
+                point_m: c.point_m,
+                v_rel_m_s: -body.velocity_m_s[k],
+                law,
+            });
+        }
+        for (op, body) in bodies.iter().enumerate() {
+            if body.posture != Posture::Falling {
+                continue;
+            }
+            // The feet stand on the floor by construction (MODEL.md §3.4).
+            for kind in [ParticleKind::Head, ParticleKind::Hip] {
+                let k = kind.index();
+                let centre = body.position_m[k];
+                let overlap_m = body.radius_m[k] - centre.z;
+                if !(overlap_m > 0.0) {
+                    continue;
+                }
+                let s = p.stiffness(kind);
+                let law = ContactLaw::new(
+                    s.normal_n_per_m,
+                    s.normal_n_per_m * s.tangential_ratio,
+                    body.apparent_mass_kg[k],
+                    &p.body_floor,
+                );
+                self.touches.push(Touch {
+                    key: ContactKey::Floor(ParticleId {
+                        operator: op as u32,
+                        kind,
+                    }),
+                    overlap_m,
+                    normal: DVec3::Z,
+                    point_m: DVec3::new(centre.x, centre.y, 0.0),
+                    v_rel_m_s: -body.velocity_m_s[k],
+                    law,
+                });
+            }
+        }
+        self.touches.sort_unstable_by_key(|t| t.key);
+    }
+
+    /// Whether any contact is active.
+    pub fn any_active(&self) -> bool {
+        !self.records.is_empty()
+    }
+}
+
+fn mass(body: &ContactBody, k: usize) -> f64 {
+    if body.posture == Posture::Down {
+        f64::INFINITY
+    } else {
+        body.apparent_mass_kg[k]
+    }
+}
+
+fn ended(r: &ContactRecord, time_secs: f64) -> ContactEvent {
+    ContactEvent {
+        secs: time_secs,
+        key: r.key,
+        kind: ContactEventKind::Ended {
+            started_secs: r.started_secs,
+            peak_force_n: r.peak_force_n,
+            peak_secs: r.peak_secs,
+        },
+        point_m: DVec3::ZERO,
+    }
+}
+
+impl ContactSet {
+    /// Ends every open contact at `time_secs` (the end of a run), so that
+    /// their peaks are reported, and returns the end events in key order.
+    pub fn finish(&mut self, time_secs: f64) -> Vec<ContactEvent> {
+        let mut records = std::mem::take(&mut self.records);
+        records.sort_unstable_by_key(|r| r.key);
+        records.iter().map(|r| ended(r, time_secs)).collect()
+    }
+}

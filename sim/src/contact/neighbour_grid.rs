@@ -1,0 +1,120 @@
+use glam::DVec3;
+
+use super::{ContactBody, ParticleId, Posture};
+use crate::operator::ParticleKind;
+
+/// Candidate particle pairs of different operators within reach of each
+/// other, found through a uniform grid over the particles, so the cost grows
+/// linearly with the number of operators (MODEL.md §4).
+#[derive(Clone, Debug, Default)]
+pub struct NeighbourGrid {
+    cell_start: Vec<u32>,
+    cell_items: Vec<u32>,
+    particle_cells: Vec<u32>,
+}
+
+impl NeighbourGrid {
+    /// The most cells a grid may have per particle: a room much larger than
+    /// the crowd in it gets coarser cells rather than a huge, empty grid.
+    const MAX_CELLS_PER_PARTICLE: usize = 4;
+
+    /// Fills `pairs` with every pair of particles of different operators
+    /// whose centres are closer than `Ri + Rj + skin_m`, sorted, lower id
+    /// first. Pairs of two bodies lying on the floor are left out: neither moves.
+    pub fn candidate_pairs(&mut self, bodies: &[ContactBody], skin_m: f64, pairs: &mut Vec<(ParticleId, ParticleId)>) {
+        pairs.clear();
+        let count = bodies.len() * 3;
+        if bodies.len() < 2 {
+            return;
+        }
+        let mut min = DVec3::splat(f64::INFINITY);
+        let mut max = DVec3::splat(f64::NEG_INFINITY);
+        let mut max_radius = 0.0_f64;
+        for body in bodies {
+            for (p, r) in body.position_m.iter().zip(body.radius_m) {
+                min = min.min(*p);
+                max = max.max(*p);
+                max_radius = max_radius.max(r);
+            }
+        }
+        if !min.is_finite() || !max.is_finite() {
+            return;
+        }
+        let mut cell = 2.0 * max_radius + skin_m;
+        let extent = (max - min).truncate();
+        let dims = |cell: f64| ((extent.x / cell) as usize + 1, (extent.y / cell) as usize + 1);
+        let (mut nx, mut ny) = dims(cell);
+        let limit = Self::MAX_CELLS_PER_PARTICLE * count + 16;
+        while nx.saturating_mul(ny) > limit {
+            cell *= 2.0;
+            (nx, ny) = dims(cell);
+        }
+        let cells = nx * ny;
+        let cell_of = |p: DVec3| -> (usize, usize) {
+            let ix = (((p.x - min.x) / cell) as usize).min(nx - 1);
+            let iy = (((p.y - min.y) / cell) as usize).min(ny - 1);
+            (ix, iy)
+        };
+
+        // Counting sort of particle indices into cells.
+        self.cell_start.clear();
+        self.cell_start.resize(cells + 1, 0);
+        self.particle_cells.clear();
+        for body in bodies {
+            for p in &body.position_m {
+                let (ix, iy) = cell_of(*p);
+                let c = (iy * nx + ix) as u32;
+                self.particle_cells.push(c);
+                self.cell_start[c as usize + 1] += 1;
+            }
+        }
+        for c in 0..cells {
+            self.cell_start[c + 1] += self.cell_start[c];
+        }
+        self.cell_items.clear();
+        self.cell_items.resize(count, 0);
+        let mut fill = self.cell_start.clone();
+        for (index, c) in self.particle_cells.iter().enumerate() {
+            let slot = &mut fill[*c as usize];
+            self.cell_items[*slot as usize] = index as u32;
+            *slot += 1;
+        }
+
+        for a in 0..count {
+            let (op_a, kind_a) = (a / 3, a % 3);
+            let body_a = &bodies[op_a];
+            let pa = body_a.position_m[kind_a];
+            let (ix, iy) = cell_of(pa);
+            for cy in iy.saturating_sub(1)..=(iy + 1).min(ny - 1) {
+                for cx in ix.saturating_sub(1)..=(ix + 1).min(nx - 1) {
+                    let c = cy * nx + cx;
+                    let items = &self.cell_items[self.cell_start[c] as usize..self.cell_start[c + 1] as usize];
+                    for &b in items {
+                        let b = b as usize;
+                        let op_b = b / 3;
+                        if op_b <= op_a {
+                            continue;
+                        }
+                        let body_b = &bodies[op_b];
+                        if body_a.posture == Posture::Down && body_b.posture == Posture::Down {
+                            continue;
+                        }
+                        let kind_b = b % 3;
+                        let reach = body_a.radius_m[kind_a] + body_b.radius_m[kind_b] + skin_m;
+                        if pa.distance_squared(body_b.position_m[kind_b]) < reach * reach {
+                            pairs.push((particle(op_a, kind_a), particle(op_b, kind_b)));
+                        }
+                    }
+                }
+            }
+        }
+        pairs.sort_unstable();
+    }
+}
+
+fn particle(operator: usize, kind: usize) -> ParticleId {
+    ParticleId {
+        operator: operator as u32,
+        kind: ParticleKind::ALL[kind],
+    }
+}

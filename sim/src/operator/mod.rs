@@ -1,0 +1,17 @@
+//! One operator: body parameters, the two planar pendulums and their 3D combination (MODEL.md §2).
+
+mod body;
+mod contact_formulation;
+mod operator_state;
+mod particle;
+mod plane_coefficients;
+mod plane_dynamics;
+mod plane_params;
+
+pub use body::{Body, Stature};
+pub use contact_formulation::ContactFormulation;
+pub use operator_state::{OperatorMode, OperatorState, Plane, PlaneState};
+pub use particle::{ParticleGeometry, ParticleKind};
+pub use plane_coefficients::PlaneCoefficients;
+pub use plane_dynamics::{PlaneAccelerations, PlaneForces, plane_accelerations};
+pub use plane_params::{PlaneControl, PlaneParams, PlaneParamsPatch};

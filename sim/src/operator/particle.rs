@@ -1,0 +1,137 @@
+use glam::{DVec2, DVec3};
+use serde::{Deserialize, Serialize};
+
+use super::{Body, OperatorState};
+
+/// Where a distinct-element particle sits on the body (MODEL.md §4).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum ParticleKind {
+    /// The head point, top of the trunk.
+    Head,
+    /// The hip, top of the legs.
+    Hip,
+    /// The feet, at the CoP.
+    Foot,
+}
+
+impl ParticleKind {
+    /// All particles of an operator, in index order.
+    pub const ALL: [Self; 3] = [Self::Head, Self::Hip, Self::Foot];
+
+    /// Index in [`Self::ALL`].
+    pub fn index(self) -> usize {
+        self as usize
+    }
+
+    /// Lower-case name, as used in files.
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Head => "head",
+            Self::Hip => "hip",
+            Self::Foot => "foot",
+        }
+    }
+}
+
+/// The particle centres of one operator, their velocities and the Jacobian
+/// `∂P/∂q` of the 3D combination of MODEL.md §2.2.
+///
+/// The generalised coordinates are ordered `q = (ξf, θ1f, θ2f, ξl, θ1l, θ2l)`.
+/// The heading is kinematic, so `∂P/∂ψ` is left out, as §2.2 says.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ParticleGeometry {
+    /// Particle centres in the floor frame, m, indexed by [`ParticleKind::index`].
+    pub position_m: [DVec3; 3],
+    /// Particle centre velocities relative to the floor, m/s.
+    pub velocity_m_s: [DVec3; 3],
+    /// `∂P/∂q` per particle: six columns, one per generalised coordinate.
+    pub jacobian: [[DVec3; 6]; 3],
+}
+
+impl ParticleGeometry {
+    /// The geometry of `state` for `body` (MODEL.md §2.2).
+    pub fn new(body: &Body, state: &OperatorState) -> Self {
+        let f2 = state.forward();
+        let ef = DVec3::new(f2.x, f2.y, 0.0);
+        let el = DVec3::new(-f2.y, f2.x, 0.0);
+        let (s1f, c1f) = state.sagittal.theta1_rad.sin_cos();
+        let (s2f, c2f) = state.sagittal.theta2_rad.sin_cos();
+        let (s1l, c1l) = state.frontal.theta1_rad.sin_cos();
+        let (s2l, c2l) = state.frontal.theta2_rad.sin_cos();
+        let l1 = body.leg_length_m;
+        let l2 = body.trunk_length_m;
+        let p = DVec3::new(state.cop_m.x, state.cop_m.y, 0.0);
+
+        let foot = p + DVec3::Z * body.foot_radius_m;
+        let hip = p + l1 * (s1f * ef + s1l * el) + DVec3::Z * (l1 * c1f * c1l);
+        let head = hip + l2 * (s2f * ef + s2l * el) + DVec3::Z * (l2 * c2f * c2l);
+
+        let d_theta1f = l1 * (c1f * ef - DVec3::Z * (s1f * c1l));
+        let d_theta1l = l1 * (c1l * el - DVec3::Z * (c1f * s1l));
+        let d_theta2f = l2 * (c2f * ef - DVec3::Z * (s2f * c2l));
+        let d_theta2l = l2 * (c2l * el - DVec3::Z * (c2f * s2l));
+        let zero = DVec3::ZERO;
+        let jacobian = [
+            [ef, d_theta1f, d_theta2f, el, d_theta1l, d_theta2l],
+            [ef, d_theta1f, zero, el, d_theta1l, zero],
+            [ef, zero, zero, el, zero, zero],
+        ];
+
+        let q_dot = generalised_velocities(state);
+        let velocity_m_s = jacobian.map(|columns| {
+            columns
+                .iter()
+                .zip(q_dot)
+                .fold(DVec3::ZERO, |acc, (column, rate)| acc + *column * rate)
+        });
+        Self {
+            position_m: [head, hip, foot],
+            velocity_m_s,
+            jacobian,
+        }
+    }
+
+    /// A body lying still where it fell: fixed particles, zero velocities, no Jacobian.
+    pub fn frozen(position_m: [DVec3; 3]) -> Self {
+        Self {
+            position_m,
+            velocity_m_s: [DVec3::ZERO; 3],
+            jacobian: [[DVec3::ZERO; 6]; 3],
+        }
+    }
+
+    /// `Q = Σ (∂P/∂q)ᵀ F` for forces on the three particles, per plane
+    /// `(Qξ, Qθ1, Qθ2)`: the virtual-work rule of MODEL.md §2.3.
+    pub fn virtual_work(&self, forces_n: &[DVec3; 3]) -> [[f64; 3]; 2] {
+        let mut q = [0.0; 6];
+        for (columns, force) in self.jacobian.iter().zip(forces_n) {
+            if *force == DVec3::ZERO {
+                continue;
+            }
+            for (qi, column) in q.iter_mut().zip(columns) {
+                *qi += column.dot(*force);
+            }
+        }
+        [[q[0], q[1], q[2]], [q[3], q[4], q[5]]]
+    }
+
+    /// The centre of a particle, m.
+    pub fn position(&self, kind: ParticleKind) -> DVec3 {
+        self.position_m[kind.index()]
+    }
+}
+
+/// `q̇ = (ξ̇f, θ̇1f, θ̇2f, ξ̇l, θ̇1l, θ̇2l)` with `ξ̇ = ṗ · e` (MODEL.md §2.2).
+pub(crate) fn generalised_velocities(state: &OperatorState) -> [f64; 6] {
+    let f: DVec2 = state.forward();
+    let l = f.perp();
+    [
+        state.cop_velocity_m_s.dot(f),
+        state.sagittal.theta1_rate_rad_s,
+        state.sagittal.theta2_rate_rad_s,
+        state.cop_velocity_m_s.dot(l),
+        state.frontal.theta1_rate_rad_s,
+        state.frontal.theta2_rate_rad_s,
+    ]
+}

@@ -1,0 +1,113 @@
+use super::{PlaneCoefficients, PlaneState};
+
+/// Everything that pushes on one planar pendulum besides gravity, inertia and
+/// its own viscosity: the control inputs and the contact generalised forces
+/// (MODEL.md §2.1, §2.3).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct PlaneForces {
+    /// `wf · fc`: the cart force after the step-out limit, in N.
+    pub cart_force_n: f64,
+    /// `τ`: hip torque, `+τ` on the trunk and `−τ` on the legs, in N·m.
+    pub hip_torque_n_m: f64,
+    /// `(Qξ, Qθ1, Qθ2)`: contact generalised forces, in N, N·m, N·m.
+    pub generalised: [f64; 3],
+}
+
+/// The accelerations of one planar pendulum.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct PlaneAccelerations {
+    /// `ξ̈`, the cart acceleration relative to the floor, in m/s².
+    pub xi_m_s2: f64,
+    /// `θ̈1`, in rad/s².
+    pub theta1_rad_s2: f64,
+    /// `θ̈2`, in rad/s².
+    pub theta2_rad_s2: f64,
+}
+
+/// Solves paper equations (1)-(3), as written in MODEL.md §2.1, for the
+/// accelerations of one plane.
+///
+/// `xi_dot_m_s` is `ξ̇`, `floor_m_s2` the floor acceleration along the plane's
+/// axis `ξ̈0`, and `gravity_m_s2` the effective gravity (`g`, or `g + a_z` when
+/// vertical motion is on).
+pub fn plane_accelerations(
+    c: &PlaneCoefficients,
+    state: &PlaneState,
+    xi_dot_m_s: f64,
+    floor_m_s2: f64,
+    gravity_m_s2: f64,
+    forces: &PlaneForces,
+) -> PlaneAccelerations {
+    let (s1, c1) = state.theta1_rad.sin_cos();
+    let (s2, c2) = state.theta2_rad.sin_cos();
+    let w1 = state.theta1_rate_rad_s;
+    let w2 = state.theta2_rate_rad_s;
+    let tau_p = c.hip_spring_torque(state.theta1_rad, state.theta2_rad);
+    let hip_damping = c.mu_p * (w2 - w1);
+    let [q_xi, q_t1, q_t2] = forces.generalised;
+    let tau = forces.hip_torque_n_m;
+
+    // Unknowns: (ξ̈0 + ξ̈, θ̈1, θ̈2). The mass matrix is symmetric positive definite.
+    let m11 = c.d1;
+    let m12 = c.d2 * c1;
+    let m13 = c.d3 * c2;
+    let m22 = c.d4(c1);
+    let m23 = c.d5 * c1 * c2;
+    let m33 = c.d8(c2);
+
+    let b1 = c.d2 * w1 * w1 * s1 + c.d3 * w2 * w2 * s2 + forces.cart_force_n + q_xi - c.mu_c * xi_dot_m_s;
+    let b2 = c.d7_per_g * gravity_m_s2 * s1 + c.d5 * w2 * w2 * c1 * s2 + c.d6 * w1 * w1 * s1 * c1 - tau
+        + q_t1
+        + tau_p
+        + hip_damping;
+    let b3 = c.d9 * w2 * w2 * s2 * c2 + c.d10_per_g * gravity_m_s2 * s2 + c.d5 * w1 * w1 * s1 * c2 + tau + q_t2
+        - tau_p
+        - hip_damping;
+
+    let [a, t1, t2] = solve_spd3([m11, m12, m13, m22, m23, m33], [b1, b2, b3]);
+    PlaneAccelerations {
+        xi_m_s2: a - floor_m_s2,
+        theta1_rad_s2: t1,
+        theta2_rad_s2: t2,
+    }
+}
+
+/// Solves `M x = b` for a symmetric positive definite 3×3 `M` given as its
+/// upper triangle `[m11, m12, m13, m22, m23, m33]`, by LDLᵀ: no pivoting is
+/// needed and it is cheaper than a general inverse on the hot path.
+pub(crate) fn solve_spd3(m: [f64; 6], b: [f64; 3]) -> [f64; 3] {
+    let [m11, m12, m13, m22, m23, m33] = m;
+    let d1 = m11;
+    let l21 = m12 / d1;
+    let l31 = m13 / d1;
+    let d2 = m22 - l21 * m12;
+    let l32 = (m23 - l31 * m12) / d2;
+    let d3 = m33 - l31 * m13 - l32 * l32 * d2;
+    let y1 = b[0];
+    let y2 = b[1] - l21 * y1;
+    let y3 = b[2] - l31 * y1 - l32 * y2;
+    let x3 = y3 / d3;
+    let x2 = y2 / d2 - l32 * x3;
+    let x1 = y1 / d1 - l21 * x2 - l31 * x3;
+    [x1, x2, x3]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::solve_spd3;
+
+    #[test]
+    fn spd3_solve_matches_the_matrix() {
+        let m = [4.0, 1.0, 0.5, 3.0, 0.2, 2.0];
+        let b = [1.0, -2.0, 0.7];
+        let x = solve_spd3(m, b);
+        let r = [
+            m[0] * x[0] + m[1] * x[1] + m[2] * x[2] - b[0],
+            m[1] * x[0] + m[3] * x[1] + m[4] * x[2] - b[1],
+            m[2] * x[0] + m[4] * x[1] + m[5] * x[2] - b[2],
+        ];
+        for v in r {
+            assert!(v.abs() < 1e-14, "residual {v}");
+        }
+    }
+}

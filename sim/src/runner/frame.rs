@@ -1,0 +1,46 @@
+use glam::{DVec2, DVec3};
+
+use crate::contact::ActiveContact;
+use crate::operator::{OperatorMode, PlaneState};
+
+/// The state of the whole scenario at one instant, as sinks receive it.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Frame {
+    /// Step index.
+    pub step: u64,
+    /// Simulated time, s.
+    pub time_secs: f64,
+    /// Whether this frame falls on the output rate; otherwise it is an extra
+    /// frame logged because a contact is active.
+    pub on_output_rate: bool,
+    /// Floor acceleration, m/s², floor frame.
+    pub floor_acceleration_m_s2: DVec3,
+    /// Every operator, in scenario order.
+    pub operators: Vec<OperatorFrame>,
+    /// Every active contact, in key order.
+    pub contacts: Vec<ActiveContact>,
+}
+
+/// One operator in a [`Frame`].
+#[derive(Clone, Debug, PartialEq)]
+pub struct OperatorFrame {
+    /// What the operator is doing.
+    pub mode: OperatorMode,
+    /// CoP, m.
+    pub cop_m: DVec2,
+    /// CoP reference, m.
+    pub cop_reference_m: DVec2,
+    /// Heading, rad.
+    pub heading_rad: f64,
+    /// Forward-backward pendulum.
+    pub sagittal: PlaneState,
+    /// Left-right pendulum.
+    pub frontal: PlaneState,
+    /// Head, hip and foot centres, m.
+    pub particle_m: [DVec3; 3],
+    /// Body-body and body-obstacle contact force per particle in the body
+    /// frame (forward-backward, left-right, vertical), N.
+    pub contact_force_body_n: [DVec3; 3],
+    /// Floor impact force per particle in the body frame, N.
+    pub floor_force_body_n: [DVec3; 3],
+}

@@ -1,0 +1,66 @@
+use super::{Event, Frame, Summary};
+use crate::scenario::ResolvedScenario;
+
+/// Where a run's output goes: a recording, a file, the editor. The runner
+/// calls `begin` once, then `event` and `frame` as the run goes, then `end`.
+pub trait FrameSink {
+    /// Before the first step, with everything static about the run.
+    fn begin(&mut self, _scenario: &ResolvedScenario) {}
+
+    /// A frame at the output rate, or on every step while a contact is active
+    /// when [`Self::every_step_during_contact`] says so.
+    fn frame(&mut self, frame: &Frame);
+
+    /// Something happened.
+    fn event(&mut self, _event: &Event) {}
+
+    /// Whether to receive every step while any contact is active.
+    fn every_step_during_contact(&self) -> bool {
+        false
+    }
+
+    /// After the last step.
+    fn end(&mut self, _summary: &Summary) {}
+}
+
+/// A sink that keeps nothing: for benchmarks and summary-only runs.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct NullSink;
+
+impl FrameSink for NullSink {
+    fn frame(&mut self, _frame: &Frame) {}
+}
+
+/// Feeds every frame and event to two sinks.
+pub struct TeeSink<'a> {
+    /// First sink.
+    pub first: &'a mut dyn FrameSink,
+    /// Second sink.
+    pub second: &'a mut dyn FrameSink,
+}
+
+impl FrameSink for TeeSink<'_> {
+    fn begin(&mut self, scenario: &ResolvedScenario) {
+        self.first.begin(scenario);
+        self.second.begin(scenario);
+    }
+    fn frame(&mut self, frame: &Frame) {
+        if frame.on_output_rate || self.first.every_step_during_contact() {
+            self.first.frame(frame);
+        }
+        if frame.on_output_rate || self.second.every_step_during_contact() {
+            self.second.frame(frame);
+        }
+    }
+    fn event(&mut self, event: &Event) {
+        self.first.event(event);
+        self.second.event(event);
+    }
+    fn every_step_during_contact(&self) -> bool {
+        self.first.every_step_during_contact() || self.second.every_step_during_contact()
+    }
+    fn end(&mut self, summary: &Summary) {
+        self.first.end(summary);
+        self.second.end(summary);
+    }
+}

@@ -1,0 +1,17 @@
+//! The runner: stepping every operator, events, frames for sinks, and the run summary (MODEL.md §3, §6).
+
+mod event;
+mod frame;
+mod frame_sink;
+mod run_tracker;
+mod sim_operator;
+mod simulation;
+mod summary;
+
+pub use event::{Event, EventKind, FallDirection};
+pub use frame::{Frame, OperatorFrame};
+pub use frame_sink::{FrameSink, NullSink, TeeSink};
+pub(crate) use run_tracker::RunTracker;
+pub use sim_operator::{SimOperator, StepContext, StepEvents};
+pub use simulation::Simulation;
+pub use summary::{ForcePeak, GroundMotionSummary, ObstacleHit, OperatorSummary, ParticlePeaks, Summary, WorstContact};

@@ -1,0 +1,268 @@
+use glam::{DVec2, DVec3};
+
+use crate::contact::{ContactBody, Posture};
+use crate::control::{ControlError, ControlOutput, PlaneController};
+use crate::operator::{
+    Body, ContactFormulation, OperatorMode, OperatorState, ParticleGeometry, ParticleKind, Plane, PlaneCoefficients,
+    PlaneForces, plane_accelerations,
+};
+use crate::runner::FallDirection;
+use crate::scenario::ResolvedOperator;
+use crate::walking::{RouteFollower, RouteReference};
+
+/// What the floor and the scenario impose on every operator in one step.
+#[derive(Clone, Copy, Debug)]
+pub struct StepContext {
+    /// Time at the start of the step, s.
+    pub time_secs: f64,
+    /// Step, s.
+    pub dt_secs: f64,
+    /// Floor acceleration, m/s², floor frame.
+    pub floor_m_s2: DVec3,
+    /// Whether vertical floor motion changes gravity (MODEL.md §2.1).
+    pub vertical_motion: bool,
+    /// When operators set off, s (trigger plus nothing: each adds its own delay).
+    pub walk_trigger_secs: Option<f64>,
+    /// How contact forces enter the equations (MODEL.md §2.3).
+    pub formulation: ContactFormulation,
+}
+
+/// What happened to one operator in one step.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct StepEvents {
+    /// Set off along the route.
+    pub walking_started: bool,
+    /// Reached the goal.
+    pub reached_goal: bool,
+    /// Fell: direction and angle (degrees from forward towards left).
+    pub fell: Option<(FallDirection, f64)>,
+    /// Touched the floor and froze, with the particle that touched.
+    pub down: Option<ParticleKind>,
+}
+
+/// One operator in a running simulation: the model of MODEL.md §2-3 with its
+/// controllers, route and state.
+#[derive(Clone, Debug)]
+pub struct SimOperator {
+    /// Unique name.
+    pub name: String,
+    /// The body.
+    pub body: Body,
+    /// The current state.
+    pub state: OperatorState,
+    /// The current CoP reference.
+    pub reference: RouteReference,
+    /// Particle centres, velocities and Jacobian of the current state.
+    pub geometry: ParticleGeometry,
+    /// The last control of each plane, sagittal first.
+    pub control: [ControlOutput; 2],
+    coefficients: [PlaneCoefficients; 2],
+    controllers: [PlaneController; 2],
+    apparent_mass_kg: [f64; 3],
+    route: RouteFollower,
+    reaction_delay_secs: f64,
+}
+
+impl SimOperator {
+    /// How close the CoP must come to the goal to have reached it, m.
+    pub const GOAL_TOLERANCE_M: f64 = 0.1;
+
+    /// An operator standing upright at its start.
+    pub fn new(spec: &ResolvedOperator) -> Result<Self, ControlError> {
+        let body = spec.body.clone();
+        let coefficients = Plane::ALL.map(|plane| PlaneCoefficients::new(&body, body.plane(plane)));
+        let controllers = [
+            PlaneController::new(&coefficients[0], &body.sagittal, body.gravity_m_s2)?,
+            PlaneController::new(&coefficients[1], &body.frontal, body.gravity_m_s2)?,
+        ];
+        let apparent_mass_kg = ParticleKind::ALL.map(|kind| coefficients[0].apparent_mass_kg(kind));
+        let state = OperatorState::upright(spec.start_m, spec.heading_rad);
+        let geometry = ParticleGeometry::new(&body, &state);
+        let route = RouteFollower::new(spec.start_m, &spec.route_m, spec.walking_speed_m_s);
+        Ok(Self {
+            name: spec.name.clone(),
+            reference: RouteReference {
+                position_m: spec.start_m,
+                velocity_m_s: DVec2::ZERO,
+            },
+            body,
+            state,
+            geometry,
+            control: [ControlOutput::default(); 2],
+            coefficients,
+            controllers,
+            apparent_mass_kg,
+            route,
+            reaction_delay_secs: spec.reaction_delay_secs,
+        })
+    }
+
+    /// The goal, or the start for an operator who stands.
+    pub fn goal_m(&self) -> DVec2 {
+        self.route.goal_m()
+    }
+
+    /// The apparent mass at each particle, kg (MODEL.md §4).
+    pub fn apparent_mass_kg(&self) -> [f64; 3] {
+        self.apparent_mass_kg
+    }
+
+    /// Replaces the state, e.g. to start a test from a lean or a velocity.
+    pub fn set_state(&mut self, state: OperatorState) {
+        self.state = state;
+        self.geometry = ParticleGeometry::new(&self.body, &self.state);
+    }
+
+    /// What the contact search needs to know about this operator.
+    pub fn contact_body(&self) -> ContactBody {
+        let radius = ParticleKind::ALL.map(|k| self.body.particle_radius_m(k));
+        ContactBody {
+            position_m: self.geometry.position_m,
+            velocity_m_s: self.geometry.velocity_m_s,
+            radius_m: radius,
+            apparent_mass_kg: self.apparent_mass_kg,
+            posture: match self.state.mode {
+                OperatorMode::Standing | OperatorMode::Walking => Posture::Upright,
+                OperatorMode::Falling => Posture::Falling,
+                OperatorMode::Down => Posture::Down,
+            },
+        }
+    }
+
+    /// Advances this operator by one step under the contact forces on its
+    /// particles (floor frame), and reports what happened.
+    ///
+    /// `floor_touch` is the particle that touched the floor in this step, if
+    /// any: the body freezes where it lies (MODEL.md §3.4).
+    pub fn advance(
+        &mut self,
+        ctx: &StepContext,
+        forces_n: &[DVec3; 3],
+        floor_touch: Option<ParticleKind>,
+    ) -> StepEvents {
+        let mut events = StepEvents::default();
+        match self.state.mode {
+            OperatorMode::Down => return events,
+            OperatorMode::Falling => {
+                if let Some(particle) = floor_touch {
+                    self.state.mode = OperatorMode::Down;
+                    self.state.cop_velocity_m_s = DVec2::ZERO;
+                    self.geometry = ParticleGeometry::frozen(self.geometry.position_m);
+                    events.down = Some(particle);
+                    return events;
+                }
+            }
+            OperatorMode::Standing => {
+                let due = ctx.walk_trigger_secs.map(|t| t + self.reaction_delay_secs);
+                if self.route.has_route() && !self.route.arrived() && due.is_some_and(|due| ctx.time_secs >= due) {
+                    self.state.mode = OperatorMode::Walking;
+                    self.route.start();
+                    events.walking_started = true;
+                }
+            }
+            OperatorMode::Walking => {}
+        }
+        self.integrate(ctx, forces_n);
+        let dt = ctx.dt_secs;
+        if self.state.mode == OperatorMode::Walking {
+            self.reference = self.route.advance(dt, self.state.cop_m, self.body.sagittal.step_out_m);
+            if let Some(target) = self.route.heading_target_rad() {
+                let max_turn = self.body.max_turn_rate_deg_per_s.to_radians() * dt;
+                let error = (target - self.state.heading_rad + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU)
+                    - std::f64::consts::PI;
+                self.state.heading_rad += error.clamp(-max_turn, max_turn);
+            }
+            if self.route.arrived() && self.state.cop_m.distance(self.route.goal_m()) < Self::GOAL_TOLERANCE_M {
+                self.state.mode = OperatorMode::Standing;
+                events.reached_goal = true;
+            }
+        }
+        self.geometry = ParticleGeometry::new(&self.body, &self.state);
+        if self.state.mode.is_controlled() && self.has_fallen() {
+            self.state.mode = OperatorMode::Falling;
+            self.control = [ControlOutput::default(); 2];
+            let lean = self.geometry.position(ParticleKind::Head) - self.geometry.position(ParticleKind::Foot);
+            let body = self.state.to_body_frame(lean);
+            let deg = body.y.atan2(body.x).to_degrees();
+            events.fell = Some((FallDirection::from_deg(deg), deg));
+        }
+        events
+    }
+
+    /// MODEL.md §3.4: past the fall angle in either plane, or the head below
+    /// its fraction of standing height.
+    fn has_fallen(&self) -> bool {
+        let limit = self.body.fall_angle_deg.to_radians();
+        let tilted = [self.state.sagittal, self.state.frontal]
+            .iter()
+            .any(|p| p.theta1_rad.abs() > limit || p.theta2_rad.abs() > limit);
+        let head_z = self.geometry.position(ParticleKind::Head).z;
+        // NaN must count as fallen rather than upright.
+        let low = !(head_z >= self.body.fall_head_height_fraction * self.body.standing_head_height_m());
+        tilted || low
+    }
+
+    /// One semi-implicit Euler step of both planes (MODEL.md §2.1-2.3, §6).
+    fn integrate(&mut self, ctx: &StepContext, forces_n: &[DVec3; 3]) {
+        let generalised = ctx
+            .formulation
+            .generalised_forces(&self.body, &self.state, &self.geometry, forces_n);
+        let gravity = if ctx.vertical_motion {
+            self.body.gravity_m_s2 + ctx.floor_m_s2.z
+        } else {
+            self.body.gravity_m_s2
+        };
+        let controlled = self.state.mode.is_controlled();
+        let mut cop_acceleration = DVec2::ZERO;
+        let mut angular = [[0.0; 2]; 2];
+        for plane in Plane::ALL {
+            let i = plane.index();
+            let e = self.state.axis(plane);
+            let xi = self.state.cop_m.dot(e);
+            let xi_dot = self.state.cop_velocity_m_s.dot(e);
+            let ps = *self.state.plane(plane);
+            let control = if controlled {
+                let x = [
+                    xi,
+                    ps.theta1_rad,
+                    ps.theta2_rad,
+                    xi_dot,
+                    ps.theta1_rate_rad_s,
+                    ps.theta2_rate_rad_s,
+                ];
+                let r = [
+                    self.reference.position_m.dot(e),
+                    0.0,
+                    0.0,
+                    self.reference.velocity_m_s.dot(e),
+                    0.0,
+                    0.0,
+                ];
+                self.controllers[i].control(&x, &r)
+            } else {
+                ControlOutput::default()
+            };
+            self.control[i] = control;
+            let plane_forces = PlaneForces {
+                cart_force_n: control.cart_force_n,
+                hip_torque_n_m: control.hip_torque_n_m,
+                generalised: generalised[i],
+            };
+            let floor = ctx.floor_m_s2.x * e.x + ctx.floor_m_s2.y * e.y;
+            let a = plane_accelerations(&self.coefficients[i], &ps, xi_dot, floor, gravity, &plane_forces);
+            cop_acceleration += e * a.xi_m_s2;
+            angular[i] = [a.theta1_rad_s2, a.theta2_rad_s2];
+        }
+        let dt = ctx.dt_secs;
+        self.state.cop_velocity_m_s += cop_acceleration * dt;
+        self.state.cop_m += self.state.cop_velocity_m_s * dt;
+        for plane in Plane::ALL {
+            let [a1, a2] = angular[plane.index()];
+            let p = self.state.plane_mut(plane);
+            p.theta1_rate_rad_s += a1 * dt;
+            p.theta2_rate_rad_s += a2 * dt;
+            p.theta1_rad += p.theta1_rate_rad_s * dt;
+            p.theta2_rad += p.theta2_rate_rad_s * dt;
+        }
+    }
+}

@@ -1,0 +1,271 @@
+use std::sync::Arc;
+
+use glam::DVec3;
+use rayon::prelude::*;
+
+use super::sim_operator::{StepContext, StepEvents};
+use super::{Frame, FrameSink, OperatorFrame, RunTracker, SimOperator, Summary};
+use crate::contact::{ContactBody, ContactForces, ContactKey, ContactSet};
+use crate::control::ControlError;
+use crate::obstacle::ObstacleSet;
+use crate::operator::ParticleKind;
+use crate::scenario::ResolvedScenario;
+
+/// A running scenario: every operator, the contacts between them and the
+/// floor's motion, advanced one fixed step at a time (MODEL.md §6).
+///
+/// Each step evaluates the contacts with the state they act on, then
+/// advances every operator by semi-implicit Euler. Operators are advanced in
+/// parallel when there are many; each one's arithmetic is independent of the
+/// others and of the thread count, so results are identical bit for bit.
+pub struct Simulation {
+    scenario: Arc<ResolvedScenario>,
+    operators: Vec<SimOperator>,
+    bodies: Vec<ContactBody>,
+    contacts: ContactSet,
+    obstacles: Arc<ObstacleSet>,
+    forces: ContactForces,
+    step: u64,
+    steps_total: u64,
+    steps_per_frame: u64,
+    tracker: RunTracker,
+    frame: Frame,
+    step_events: Vec<StepEvents>,
+    floor_touches: Vec<Option<ParticleKind>>,
+    pool: Option<Arc<rayon::ThreadPool>>,
+}
+
+impl Simulation {
+    /// Operators advanced in parallel from this many on; below it the
+    /// threads cost more than they save.
+    pub const PARALLEL_MIN_OPERATORS: usize = 64;
+
+    /// A simulation of a resolved scenario at time 0.
+    pub fn new(scenario: Arc<ResolvedScenario>) -> Result<Self, ControlError> {
+        let operators = scenario
+            .operators
+            .iter()
+            .map(SimOperator::new)
+            .collect::<Result<Vec<_>, _>>()?;
+        let dt = scenario.scenario.dt_secs;
+        let steps_total = (scenario.duration_secs / dt).round() as u64;
+        let steps_per_frame = ((1.0 / (scenario.scenario.output_rate_hz * dt)).round() as u64).max(1);
+        let bodies = operators.iter().map(SimOperator::contact_body).collect();
+        let tracker = RunTracker::new(&scenario, &operators);
+        Ok(Self {
+            contacts: ContactSet::new(scenario.scenario.contact.clone()),
+            obstacles: scenario.obstacles.clone(),
+            step_events: vec![StepEvents::default(); operators.len()],
+            floor_touches: Vec::new(),
+            pool: None,
+            scenario,
+            operators,
+            bodies,
+            forces: ContactForces::default(),
+            step: 0,
+            steps_total,
+            steps_per_frame,
+            tracker,
+            frame: Frame::default(),
+        })
+    }
+
+    /// Advances large crowds on `pool` instead of rayon's global pool; the
+    /// results are the same on any pool.
+    pub fn set_thread_pool(&mut self, pool: Arc<rayon::ThreadPool>) {
+        self.pool = Some(pool);
+    }
+
+    /// The scenario being run.
+    pub fn scenario(&self) -> &Arc<ResolvedScenario> {
+        &self.scenario
+    }
+
+    /// Simulated time, s.
+    pub fn time_secs(&self) -> f64 {
+        self.step as f64 * self.scenario.scenario.dt_secs
+    }
+
+    /// Steps taken so far.
+    pub fn steps_done(&self) -> u64 {
+        self.step
+    }
+
+    /// Steps the whole run takes.
+    pub fn steps_total(&self) -> u64 {
+        self.steps_total
+    }
+
+    /// Whether the run has reached its duration.
+    pub fn is_finished(&self) -> bool {
+        self.step >= self.steps_total
+    }
+
+    /// The operators, in scenario order.
+    pub fn operators(&self) -> &[SimOperator] {
+        &self.operators
+    }
+
+    /// One operator, mutably: for tests that start from a given state.
+    pub fn operator_mut(&mut self, index: usize) -> Option<&mut SimOperator> {
+        let op = self.operators.get_mut(index)?;
+        self.bodies[index] = op.contact_body();
+        Some(op)
+    }
+
+    /// The contact forces of the last step.
+    pub fn contact_forces(&self) -> &ContactForces {
+        &self.forces
+    }
+
+    /// Advances by one step, feeding `sink`.
+    pub fn step(&mut self, sink: &mut dyn FrameSink) {
+        if self.step == 0 {
+            sink.begin(&self.scenario);
+        }
+        let dt = self.scenario.scenario.dt_secs;
+        let time_secs = self.time_secs();
+        for (body, op) in self.bodies.iter_mut().zip(&self.operators) {
+            *body = op.contact_body();
+        }
+        self.contacts
+            .step(&self.bodies, &self.obstacles, time_secs, dt, &mut self.forces);
+        self.tracker
+            .contacts(&self.operators, &self.forces, &self.obstacles, time_secs, sink);
+        let on_output_rate = self.step.is_multiple_of(self.steps_per_frame);
+        if on_output_rate || (!self.forces.active.is_empty() && sink.every_step_during_contact()) {
+            self.fill_frame(on_output_rate);
+            sink.frame(&self.frame);
+        }
+        if self.is_finished() {
+            return;
+        }
+
+        let ctx = StepContext {
+            time_secs,
+            dt_secs: dt,
+            floor_m_s2: self.scenario.ground_motion.acceleration_at(time_secs),
+            vertical_motion: self.scenario.scenario.vertical_motion,
+            walk_trigger_secs: self.scenario.walk_trigger_secs,
+            formulation: self.scenario.scenario.contact_formulation,
+        };
+        self.floor_touches.clear();
+        self.floor_touches.resize(self.operators.len(), None);
+        for contact in &self.forces.active {
+            if let ContactKey::Floor(p) = contact.key {
+                self.floor_touches[p.operator as usize].get_or_insert(p.kind);
+            }
+        }
+        let forces = &self.forces;
+        let touches = &self.floor_touches;
+        let advance = |(i, (op, events)): (usize, (&mut SimOperator, &mut StepEvents))| {
+            *events = op.advance(&ctx, &forces.body_n[i], touches[i]);
+        };
+        if self.operators.len() >= Self::PARALLEL_MIN_OPERATORS {
+            let operators = &mut self.operators;
+            let step_events = &mut self.step_events;
+            let mut parallel = || {
+                operators
+                    .par_iter_mut()
+                    .zip(step_events.par_iter_mut())
+                    .enumerate()
+                    .for_each(advance)
+            };
+            match &self.pool {
+                Some(pool) => pool.install(parallel),
+                None => parallel(),
+            }
+        } else {
+            self.operators
+                .iter_mut()
+                .zip(self.step_events.iter_mut())
+                .enumerate()
+                .for_each(advance);
+        }
+        self.step += 1;
+        let after = self.time_secs();
+        for (i, events) in self.step_events.iter().enumerate() {
+            if *events != StepEvents::default() {
+                // Walking starts and floor touches happen at the start of the
+                // step, the rest at its end.
+                self.tracker.operator_events(i, events, time_secs, after, sink);
+            }
+        }
+        self.tracker.after_step(&self.operators, after);
+    }
+
+    /// Runs to the end (or until `keep_going` returns false, checked every
+    /// `check_every` steps), and returns the summary.
+    pub fn run(
+        &mut self,
+        sink: &mut dyn FrameSink,
+        check_every: u64,
+        mut keep_going: impl FnMut(&Self) -> bool,
+    ) -> Summary {
+        let check_every = check_every.max(1);
+        let mut cancelled = false;
+        while !self.is_finished() {
+            self.step(sink);
+            if self.step.is_multiple_of(check_every) && !keep_going(self) {
+                cancelled = true;
+                break;
+            }
+        }
+        if !cancelled {
+            // The final state: its contacts and its frame.
+            self.step(sink);
+        }
+        let time_secs = self.time_secs();
+        let still_open = self.contacts.finish(time_secs);
+        self.tracker
+            .contact_events(&self.operators, &still_open, &self.obstacles, sink);
+        let summary = self.summary(cancelled);
+        sink.end(&summary);
+        summary
+    }
+
+    /// The summary of the run so far.
+    pub fn summary(&self, cancelled: bool) -> Summary {
+        self.tracker
+            .summary(&self.scenario, self.step, self.time_secs(), cancelled)
+    }
+
+    fn fill_frame(&mut self, on_output_rate: bool) {
+        let time_secs = self.time_secs();
+        self.frame.step = self.step;
+        self.frame.time_secs = time_secs;
+        self.frame.on_output_rate = on_output_rate;
+        self.frame.floor_acceleration_m_s2 = self.scenario.ground_motion.acceleration_at(time_secs);
+        self.frame.operators.clear();
+        for (i, op) in self.operators.iter().enumerate() {
+            let to_body = |f: &[DVec3; 3]| f.map(|v| op.state.to_body_frame(v));
+            self.frame.operators.push(OperatorFrame {
+                mode: op.state.mode,
+                cop_m: op.state.cop_m,
+                cop_reference_m: op.reference.position_m,
+                heading_rad: op.state.heading_rad,
+                sagittal: op.state.sagittal,
+                frontal: op.state.frontal,
+                particle_m: op.geometry.position_m,
+                contact_force_body_n: to_body(&self.forces.body_n[i]),
+                floor_force_body_n: to_body(&self.forces.floor_n[i]),
+            });
+        }
+        self.frame.contacts.clear();
+        self.frame.contacts.extend_from_slice(&self.forces.active);
+    }
+}
+
+impl std::fmt::Debug for Simulation {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Simulation")
+            .field("step", &self.step)
+            .field("steps_total", &self.steps_total)
+            .finish_non_exhaustive()
+    }
+}
+
+const _: () = {
+    const fn assert_send<T: Send>() {}
+    assert_send::<Simulation>();
+};
