@@ -27,7 +27,7 @@ fn tohoku_like_meets_its_targets_for_every_seed() {
         "seed | trigger (s) | whole I raw/value/class | 0-62 s I raw/value/class | peak composite (gal) at (s) | PGA E/N/U (gal)"
     );
     for seed in SEEDS {
-        let m = synthetic(SyntheticPreset::TohokuLike, seed);
+        let m = synthetic(SyntheticPreset::TohokuLike, seed).unwrap();
         assert!(!m.source.contains("not met"), "{}", m.source);
         assert_eq!(m.dt_secs, 0.01);
         assert!((m.duration_secs() - params.duration_secs).abs() < 1e-9);
@@ -67,7 +67,7 @@ fn tohoku_like_meets_its_targets_for_every_seed() {
 #[test]
 fn trigger_sample_is_the_first_to_reach_60_gal() {
     for seed in SEEDS {
-        let m = synthetic(SyntheticPreset::TohokuLike, seed);
+        let m = synthetic(SyntheticPreset::TohokuLike, seed).unwrap();
         let t = m.first_time_composite_reaches(0.6).unwrap();
         let i = (t / m.dt_secs).round() as usize;
         assert!(m.composite_at_sample(i) >= 0.6);
@@ -83,8 +83,8 @@ fn trigger_sample_is_the_first_to_reach_60_gal() {
 
 #[test]
 fn deterministic_and_seed_dependent() {
-    let a = synthetic(SyntheticPreset::TohokuLike, DEFAULT_SEED);
-    let b = synthetic(SyntheticPreset::TohokuLike, DEFAULT_SEED);
+    let a = synthetic(SyntheticPreset::TohokuLike, DEFAULT_SEED).unwrap();
+    let b = synthetic(SyntheticPreset::TohokuLike, DEFAULT_SEED).unwrap();
     // Bit-identical, not merely close.
     for axis in 0..3 {
         assert!(
@@ -95,7 +95,7 @@ fn deterministic_and_seed_dependent() {
         );
     }
     assert_eq!(a, b);
-    let c = synthetic(SyntheticPreset::TohokuLike, 7);
+    let c = synthetic(SyntheticPreset::TohokuLike, 7).unwrap();
     assert_ne!(a.components_m_s2[0], c.components_m_s2[0]);
     assert!(
         a.source.contains("tohoku-like") && a.source.contains("2011"),
@@ -111,7 +111,7 @@ fn deterministic_and_seed_dependent() {
 fn still_outside_the_envelopes_and_baseline_corrected() {
     let params = SyntheticParams::tohoku_like();
     for seed in [1, DEFAULT_SEED] {
-        let m = synthetic(SyntheticPreset::TohokuLike, seed);
+        let m = synthetic(SyntheticPreset::TohokuLike, seed).unwrap();
         let start = (params.first_packet.envelope.start_secs / m.dt_secs) as usize;
         let end = (params.main_packet.envelope.end_secs / m.dt_secs).ceil() as usize;
         for c in &m.components_m_s2 {

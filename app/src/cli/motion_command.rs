@@ -65,7 +65,7 @@ pub fn run(args: &MotionArgs) -> anyhow::Result<()> {
     }
     if let Some(PresetArg::TohokuLike) = args.preset {
         reports.push(report(
-            &synthetic(SyntheticPreset::TohokuLike, args.seed),
+            &synthetic(SyntheticPreset::TohokuLike, args.seed)?,
             args.threshold_gal,
         ));
     }

@@ -43,7 +43,9 @@ pub fn text_summary(summary: &Summary) -> String {
                 .unwrap_or_default();
             let _ = write!(line, ", FELL {direction} at {:.2} s", op.fall_secs.unwrap_or(f64::NAN));
         }
-        let _ = write!(line, "; head moved up to {:.3} m", op.peak_head_displacement_m);
+        if op.walking_started_secs.is_none() {
+            let _ = write!(line, "; head moved up to {:.3} m", op.peak_head_displacement_m);
+        }
         let p = &op.peak_contact_force_n;
         if op.first_contact_secs.is_some() {
             let _ = write!(

@@ -16,6 +16,8 @@ pub struct ContactLaw {
     pub ct: f64,
     /// `μ`.
     pub friction: f64,
+    /// The pair's effective mass, kg (infinite for two obstacles, which never meet).
+    pub mass_kg: f64,
 }
 
 /// The force of one contact in one step.
@@ -27,12 +29,23 @@ pub struct ContactForce {
     pub tangential_n: DVec3,
     /// Whether the Coulomb cap acted.
     pub sliding: bool,
+    /// In the first step of a contact, how long before the step the
+    /// particles began to overlap, s (zero afterwards).
+    pub onset_secs: f64,
 }
 
 impl ContactForce {
     /// The total force on the first particle, N.
     pub fn total_n(&self) -> DVec3 {
         self.normal_n + self.tangential_n
+    }
+
+    /// The force to apply over a step of `dt_secs`: the total force, and in
+    /// a contact's first step also the impulse of the `τ` before the step in
+    /// which the particles already overlapped, so that the contact's
+    /// impulse does not depend on where its onset falls within a step.
+    pub fn applied_n(&self, dt_secs: f64) -> DVec3 {
+        self.total_n() * (1.0 + self.onset_secs / dt_secs)
     }
 }
 
@@ -62,6 +75,7 @@ impl ContactLaw {
             cn,
             ct,
             friction: pair.friction,
+            mass_kg,
         }
     }
 
@@ -72,16 +86,38 @@ impl ContactLaw {
     /// `spring_m` is the tangential spring `δt`: carried over from the last
     /// step, rotated into the current tangent plane, extended by `v_t dt` and,
     /// while sliding, rescaled so that `Kt δt + Ct v_t` equals the Coulomb cap.
+    ///
+    /// `onset` marks the first step of a contact. The particles began to
+    /// overlap `τ = δn / v_n` before the step, time in which the contact
+    /// would already have slowed them by `Cn v_n τ / m`; the force of that
+    /// first step is taken at that slowed velocity, and the tangential spring
+    /// grows over `τ` rather than a whole step. `τ` is returned so the caller
+    /// can also apply the impulse the contact missed before the step (see
+    /// [`ContactForce::applied_n`]). Without this, the peak (which comes in
+    /// the first steps) depends on where the onset falls within a step by up
+    /// to `Kn v_n dt` (MODEL.md §6: peaks must not move by 2 % when the step
+    /// is halved).
     pub fn force(
         &self,
         overlap_m: f64,
         n: DVec3,
         v_rel_m_s: DVec3,
         dt_secs: f64,
+        onset: bool,
         spring_m: &mut DVec3,
     ) -> ContactForce {
-        let v_n = v_rel_m_s.dot(n);
+        let mut v_n = v_rel_m_s.dot(n);
         let v_t = v_rel_m_s - n * v_n;
+        let mut spring_secs = dt_secs;
+        let mut onset_secs = 0.0;
+        if onset && v_n > 0.0 {
+            let tau = (overlap_m / v_n).min(dt_secs);
+            spring_secs = tau;
+            onset_secs = tau;
+            if self.mass_kg.is_finite() && self.mass_kg > 0.0 {
+                v_n -= self.cn * v_n * tau / self.mass_kg;
+            }
+        }
         let normal_magnitude = (self.kn * overlap_m + self.cn * v_n).max(0.0);
         let normal_n = n * normal_magnitude;
 
@@ -95,7 +131,7 @@ impl ContactLaw {
         } else {
             DVec3::ZERO
         };
-        let mut spring = rotated + v_t * dt_secs;
+        let mut spring = rotated + v_t * spring_secs;
         let mut tangential_n = spring * self.kt + v_t * self.ct;
         let cap = self.friction * normal_magnitude;
         let magnitude = tangential_n.length();
@@ -117,6 +153,7 @@ impl ContactLaw {
             normal_n,
             tangential_n,
             sliding,
+            onset_secs,
         }
     }
 }

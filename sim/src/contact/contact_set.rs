@@ -35,6 +35,10 @@ pub struct ContactForces {
     pub body_n: Vec<[DVec3; 3]>,
     /// Floor impact forces, N, floor frame.
     pub floor_n: Vec<[DVec3; 3]>,
+    /// What the equations of motion receive: all of the above, with a new
+    /// contact's first step carrying the impulse it missed before the step
+    /// ([`super::ContactForce::applied_n`]).
+    pub applied_n: Vec<[DVec3; 3]>,
     /// Every contact active in this step, in key order.
     pub active: Vec<ActiveContact>,
     /// Contacts that began or ended in this step, in key order.
@@ -96,6 +100,8 @@ impl ContactSet {
         out.body_n.resize(bodies.len(), [DVec3::ZERO; 3]);
         out.floor_n.clear();
         out.floor_n.resize(bodies.len(), [DVec3::ZERO; 3]);
+        out.applied_n.clear();
+        out.applied_n.resize(bodies.len(), [DVec3::ZERO; 3]);
         out.active.clear();
         out.events.clear();
         if self.lists_are_stale(bodies) {
@@ -111,7 +117,9 @@ impl ContactSet {
             while let Some(r) = old.next_if(|r| r.key < touch.key) {
                 out.events.push(ended(r, time_secs));
             }
-            let mut record = match old.next_if(|r| r.key == touch.key) {
+            let previous = old.next_if(|r| r.key == touch.key);
+            let onset = previous.is_none();
+            let mut record = match previous {
                 Some(r) => *r,
                 None => {
                     out.events.push(ContactEvent {
@@ -134,6 +142,7 @@ impl ContactSet {
                 touch.normal,
                 touch.v_rel_m_s,
                 dt_secs,
+                onset,
                 &mut record.spring_m,
             );
             let total = force.total_n();
@@ -144,13 +153,22 @@ impl ContactSet {
             }
             records.push(record);
             let a = touch.key.first();
+            let applied = force.applied_n(dt_secs);
             match touch.key {
                 ContactKey::Pair(_, b) => {
                     out.body_n[a.operator as usize][a.kind.index()] += total;
                     out.body_n[b.operator as usize][b.kind.index()] -= total;
+                    out.applied_n[a.operator as usize][a.kind.index()] += applied;
+                    out.applied_n[b.operator as usize][b.kind.index()] -= applied;
                 }
-                ContactKey::Obstacle(..) => out.body_n[a.operator as usize][a.kind.index()] += total,
-                ContactKey::Floor(_) => out.floor_n[a.operator as usize][a.kind.index()] += total,
+                ContactKey::Obstacle(..) => {
+                    out.body_n[a.operator as usize][a.kind.index()] += total;
+                    out.applied_n[a.operator as usize][a.kind.index()] += applied;
+                }
+                ContactKey::Floor(_) => {
+                    out.floor_n[a.operator as usize][a.kind.index()] += total;
+                    out.applied_n[a.operator as usize][a.kind.index()] += applied;
+                }
             }
             out.active.push(ActiveContact {
                 key: touch.key,

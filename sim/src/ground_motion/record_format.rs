@@ -6,7 +6,7 @@ use serde::{Deserialize, Serialize};
 
 /// A ground-motion file format (MODEL.md §5).
 #[derive(Serialize, Deserialize, schemars::JsonSchema, Clone, Copy, Debug, PartialEq, Eq)]
-#[serde(rename_all = "kebab-case")]
+#[serde(rename_all = "snake_case")]
 pub enum RecordFormat {
     /// JMA strong-motion CSV (`SITE CODE=` …, `NS,EW,UD`): three components in one file.
     JmaCsv,

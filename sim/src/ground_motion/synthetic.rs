@@ -25,7 +25,7 @@ pub const DEFAULT_SEED: u64 = 2011;
 
 /// Built-in synthetic records.
 #[derive(Serialize, Deserialize, schemars::JsonSchema, Clone, Copy, Debug, PartialEq, Eq)]
-#[serde(rename_all = "kebab-case")]
+#[serde(rename_all = "snake_case")]
 pub enum SyntheticPreset {
     /// Long two-packet record standing in for the 2011 Tohoku record at Wakuya.
     TohokuLike,
@@ -42,7 +42,7 @@ impl SyntheticPreset {
     /// The preset's name as scenarios spell it.
     pub fn name(self) -> &'static str {
         match self {
-            SyntheticPreset::TohokuLike => "tohoku-like",
+            SyntheticPreset::TohokuLike => "tohoku_like",
         }
     }
 }
@@ -54,20 +54,14 @@ impl SyntheticPreset {
 /// About 4 in 10 sample streams have no usable trigger sample and are
 /// skipped (cheaply, before the main packet is drawn); seeds 0-1000 all
 /// calibrate within 7 streams of the 64 allowed. Should a seed ever defeat
-/// the calibration, the record of its last attempt is returned with the
-/// failure noted in [`GroundMotion::source`] (never a panic).
-pub fn synthetic(preset: SyntheticPreset, seed: u64) -> GroundMotion {
+/// the calibration, it is an error naming the seed rather than a record
+/// that silently misses its targets.
+pub fn synthetic(preset: SyntheticPreset, seed: u64) -> Result<GroundMotion, GroundMotionError> {
     let label = format!("synthetic {}, seed {seed}", preset.name());
-    match generate(&preset.params(), seed, &label) {
-        Ok(motion) => motion,
-        Err(failed) => {
-            let (motion, why) = *failed;
-            GroundMotion {
-                source: format!("{} (calibration not met: {why})", motion.source),
-                ..motion
-            }
-        }
-    }
+    generate(&preset.params(), seed, &label).map_err(|failed| GroundMotionError::Synthetic {
+        what: failed.1,
+        source_description: label,
+    })
 }
 
 /// A calibrated record from custom parameters (for re-tuning the preset).

@@ -5,7 +5,7 @@ use super::{Body, OperatorState, ParticleGeometry, Plane};
 
 /// How contact forces at the particles enter the pendulum equations (MODEL.md §2.3).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize, schemars::JsonSchema)]
-#[serde(rename_all = "kebab-case")]
+#[serde(rename_all = "snake_case")]
 pub enum ContactFormulation {
     /// `Q = (∂P/∂q)ᵀ F`: sound by construction, conserves momentum in a
     /// collision. The default.

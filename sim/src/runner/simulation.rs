@@ -159,7 +159,7 @@ impl Simulation {
         let forces = &self.forces;
         let touches = &self.floor_touches;
         let advance = |(i, (op, events)): (usize, (&mut SimOperator, &mut StepEvents))| {
-            *events = op.advance(&ctx, &forces.body_n[i], touches[i]);
+            *events = op.advance(&ctx, &forces.applied_n[i], touches[i]);
         };
         if self.operators.len() >= Self::PARALLEL_MIN_OPERATORS {
             let operators = &mut self.operators;

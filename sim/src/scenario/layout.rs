@@ -63,7 +63,7 @@ impl Wall {
 /// What a piece of furniture is; it decides nothing in the physics, but the
 /// editor's palette and the reports use it.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Serialize, Deserialize, schemars::JsonSchema)]
-#[serde(rename_all = "kebab-case")]
+#[serde(rename_all = "snake_case")]
 pub enum FurnitureKind {
     /// An operator console.
     Console,
@@ -97,7 +97,7 @@ impl FurnitureKind {
             Self::Console => "console",
             Self::Desk => "desk",
             Self::Cabinet => "cabinet",
-            Self::WallPanel => "wall-panel",
+            Self::WallPanel => "wall_panel",
             Self::Table => "table",
             Self::Other => "other",
         }

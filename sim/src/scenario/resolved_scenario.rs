@@ -109,7 +109,13 @@ impl ResolvedScenario {
         if !issues.is_ok() {
             return Err(invalid(issues.errors));
         }
-        let duration_secs = scenario.duration_secs.unwrap_or(ground_motion.duration_secs());
+        // A window says how long the scenario is meant to run, even where the
+        // record's last sample falls a little past its end.
+        let default_duration = match scenario.ground_motion.window_secs {
+            Some([start, end]) => (end - start).min(ground_motion.duration_secs()),
+            None => ground_motion.duration_secs(),
+        };
+        let duration_secs = scenario.duration_secs.unwrap_or(default_duration);
         if duration_secs > ground_motion.duration_secs() + 1e-9 {
             issues.warning(
                 "duration_secs",
@@ -430,7 +436,7 @@ fn load_ground_motion(scenario: &Scenario, base: &Path, issues: &mut Issues) -> 
             let paths: Vec<PathBuf> = files.iter().map(|f| base.join(f)).collect();
             load_record(&paths, *format)?
         }
-        GroundMotionSource::Synthetic { preset, seed } => synthetic(*preset, *seed),
+        GroundMotionSource::Synthetic { preset, seed } => synthetic(*preset, *seed)?,
         GroundMotionSource::Still => GroundMotion {
             dt_secs: 0.01,
             components_m_s2: [vec![0.0; 2], vec![0.0; 2], vec![0.0; 2]],
