@@ -4,12 +4,10 @@
 //! headless command line. Exit codes: 0 success, 2 invalid input, 1 any
 //! other failure.
 
-mod cli;
-mod output;
-
 use std::process::ExitCode;
 
 use clap::Parser as _;
+use quakesway_app::cli;
 
 fn main() -> ExitCode {
     let cli = cli::Cli::parse();

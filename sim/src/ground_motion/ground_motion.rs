@@ -197,7 +197,11 @@ impl GroundMotion {
         GroundMotion {
             dt_secs: self.dt_secs,
             components_m_s2: [x, y, up.clone()],
-            source: format!("{} rotated onto the floor by {angle_rad} rad", self.source),
+            source: if angle_rad == 0.0 {
+                self.source.clone()
+            } else {
+                format!("{}, floor x at {:.1}° from east", self.source, angle_rad.to_degrees())
+            },
         }
     }
 
@@ -223,7 +227,7 @@ impl GroundMotion {
         GroundMotion {
             dt_secs: self.dt_secs,
             components_m_s2,
-            source: format!("{} windowed to [{start_secs}, {end_secs}] s", self.source),
+            source: format!("{}, {start_secs}-{end_secs} s", self.source),
         }
     }
 
