@@ -38,7 +38,7 @@ pub struct Simulation {
 impl Simulation {
     /// Operators advanced in parallel from this many on; below it the
     /// threads cost more than they save.
-    pub const PARALLEL_MIN_OPERATORS: usize = 64;
+    pub const PARALLEL_MIN_OPERATORS: usize = 256;
 
     /// A simulation of a resolved scenario at time 0.
     pub fn new(scenario: Arc<ResolvedScenario>) -> Result<Self, ControlError> {
@@ -161,7 +161,9 @@ impl Simulation {
         let advance = |(i, (op, events)): (usize, (&mut SimOperator, &mut StepEvents))| {
             *events = op.advance(&ctx, &forces.applied_n[i], touches[i]);
         };
-        if self.operators.len() >= Self::PARALLEL_MIN_OPERATORS {
+        // A one-thread pool would only add a hand-over per step.
+        let threads = self.pool.as_ref().map_or_else(rayon::current_num_threads, |p| p.current_num_threads());
+        if self.operators.len() >= Self::PARALLEL_MIN_OPERATORS && threads > 1 {
             let operators = &mut self.operators;
             let step_events = &mut self.step_events;
             let mut parallel = || {
