@@ -98,7 +98,7 @@ fn deterministic_and_seed_dependent() {
     let c = synthetic(SyntheticPreset::TohokuLike, 7).unwrap();
     assert_ne!(a.components_m_s2[0], c.components_m_s2[0]);
     assert!(
-        a.source.contains("tohoku-like") && a.source.contains("2011"),
+        a.source.contains("tohoku_like") && a.source.contains("2011"),
         "{}",
         a.source
     );
@@ -146,6 +146,6 @@ fn bad_parameters_are_errors() {
     // A preset name serializes as scenarios spell it.
     assert_eq!(
         serde_json::to_string(&SyntheticPreset::TohokuLike).unwrap(),
-        "\"tohoku-like\""
+        "\"tohoku_like\""
     );
 }

@@ -1,0 +1,273 @@
+//! Falls (MODEL.md §3.4): detection, control off, the floor, and the frozen body.
+//!
+//! - The fall is detected at the first state past the fall angle, or with the
+//!   head below 60 % of `L1 + L2`, and recorded with its time and direction.
+//! - From then on control is off: each step is the passive paper equations.
+//! - When the head or hip touches the floor the body freezes (mode `Down`,
+//!   a `down` event naming the particle), and stays exactly where it lies.
+//! - The floor impact is reported in `peak_floor_impact_n`, not in
+//!   `peak_contact_force_n`.
+
+mod common;
+
+use common::operator_helpers::{open_floor_scenario, paper_step, simulation, standing, step_mismatch, still};
+use glam::DVec3;
+use quakesway_sim::operator::{Body, OperatorMode, ParticleKind, PlaneState};
+use quakesway_sim::runner::{EventKind, FallDirection, NullSink, SimOperator};
+
+struct Case {
+    name: &'static str,
+    heading_deg: f64,
+    body: Body,
+    sagittal: PlaneState,
+    frontal: PlaneState,
+    direction: FallDirection,
+}
+
+fn lean(theta: f64, rate: f64) -> PlaneState {
+    PlaneState {
+        theta1_rad: theta,
+        theta2_rad: theta,
+        theta1_rate_rad_s: rate,
+        theta2_rate_rad_s: rate,
+    }
+}
+
+fn has_fallen(op: &SimOperator) -> (bool, bool) {
+    let limit = op.body.fall_angle_deg.to_radians();
+    let s = &op.state;
+    let tilted = [s.sagittal, s.frontal]
+        .iter()
+        .any(|p| p.theta1_rad.abs() > limit || p.theta2_rad.abs() > limit);
+    let head_z = op.geometry.position(ParticleKind::Head).z;
+    let low = head_z < op.body.fall_head_height_fraction * (op.body.leg_length_m + op.body.trunk_length_m);
+    (tilted, low)
+}
+
+#[test]
+fn a_fall_is_detected_controlled_off_and_ends_frozen_on_the_floor() {
+    let tall_limit = Body {
+        fall_angle_deg: 80.0,
+        ..Body::default()
+    };
+    let cases = [
+        Case {
+            name: "forward",
+            heading_deg: 90.0,
+            body: Body::default(),
+            sagittal: lean(0.45, 1.0),
+            frontal: lean(0.0, 0.0),
+            direction: FallDirection::Forward,
+        },
+        Case {
+            name: "left",
+            heading_deg: 0.0,
+            body: Body::default(),
+            sagittal: lean(0.0, 0.0),
+            frontal: lean(0.45, 1.0),
+            direction: FallDirection::Left,
+        },
+        Case {
+            name: "backward",
+            heading_deg: 200.0,
+            body: Body::default(),
+            sagittal: lean(-0.45, -1.0),
+            frontal: lean(0.0, 0.0),
+            direction: FallDirection::Backward,
+        },
+        Case {
+            // With an 80° fall angle only the head height can end this one.
+            name: "head-low",
+            heading_deg: 0.0,
+            body: tall_limit,
+            sagittal: lean(0.2, 0.4),
+            frontal: lean(-0.5, -1.0),
+            direction: FallDirection::Right,
+        },
+    ];
+    let operators = cases
+        .iter()
+        .enumerate()
+        .map(|(i, c)| standing(c.name, [3.0 + 4.0 * i as f64, 5.0], c.heading_deg, c.body.clone()))
+        .collect();
+    let mut scenario = open_floor_scenario([20.0, 10.0], operators, still());
+    scenario.duration_secs = Some(3.0);
+    let mut sim = simulation(scenario);
+    for (i, c) in cases.iter().enumerate() {
+        let op = sim.operator_mut(i).unwrap();
+        let mut s = op.state.clone();
+        s.sagittal = c.sagittal;
+        s.frontal = c.frontal;
+        op.set_state(s);
+    }
+    let dt = sim.scenario().scenario.dt_secs;
+    let g = sim.operators()[0].body.gravity_m_s2;
+    let mut states = vec![sim.operators().to_vec()];
+    let mut worst_passive: f64 = 0.0;
+    while !sim.is_finished() {
+        sim.step(&mut NullSink);
+        let now = sim.operators().to_vec();
+        let before = states.last().unwrap();
+        for (i, (a, b)) in before.iter().zip(&now).enumerate() {
+            // Falling: no control, and the step is the passive equations (no
+            // contact yet: the open floor has nothing to touch before the
+            // head or hip reaches the floor).
+            if a.state.mode == OperatorMode::Falling && b.state.mode == OperatorMode::Falling {
+                assert_eq!(
+                    b.control[0].cart_force_n, 0.0,
+                    "{}: cart force while falling",
+                    cases[i].name
+                );
+                assert_eq!(b.control[0].hip_torque_n_m, 0.0);
+                assert_eq!(b.control[1].cart_force_n, 0.0);
+                assert_eq!(b.control[1].hip_torque_n_m, 0.0);
+                assert_eq!(sim.contact_forces().applied_n[i], [DVec3::ZERO; 3]);
+                let want = paper_step(&a.body, &a.state, DVec3::ZERO, g, [[0.0; 3]; 2], dt);
+                let (rel, abs) = step_mismatch(&a.state, &b.state, &want, dt);
+                worst_passive = worst_passive.max(rel);
+                assert!(
+                    rel < 1e-8 && abs < 1e-12,
+                    "{}: falling step is not passive ({rel:e})",
+                    cases[i].name
+                );
+            }
+        }
+        states.push(now);
+    }
+    let summary = sim.run(&mut NullSink, u64::MAX, |_| true);
+    eprintln!("falling steps match the passive equations to {worst_passive:e} (relative)");
+
+    for (i, c) in cases.iter().enumerate() {
+        let op = &summary.operators[i];
+        let fall = states
+            .iter()
+            .position(|ops| ops[i].state.mode == OperatorMode::Falling)
+            .expect("a fall");
+        // Detected at the first state past a criterion, not before.
+        let (tilted, low) = has_fallen(&states[fall][i]);
+        assert!(tilted || low, "{}: fell without reason", c.name);
+        assert_eq!(
+            has_fallen(&states[fall - 1][i]),
+            (false, false),
+            "{}: fall detected late",
+            c.name
+        );
+        if c.name == "head-low" {
+            assert!(low && !tilted, "{}: the head height criterion should end it", c.name);
+        } else {
+            assert!(tilted, "{}: the fall angle should end it", c.name);
+        }
+        assert!(op.fell);
+        assert_eq!(op.fall_secs, Some(fall as f64 * dt));
+        assert_eq!(op.fall_direction, Some(c.direction), "{}", c.name);
+        // The direction is that of the head from the feet, in the body frame.
+        let at_fall = &states[fall][i];
+        let lean = at_fall.geometry.position(ParticleKind::Head) - at_fall.geometry.position(ParticleKind::Foot);
+        let body_frame = at_fall.state.to_body_frame(lean);
+        let deg = body_frame.y.atan2(body_frame.x).to_degrees();
+        let fell_events: Vec<_> = summary
+            .events
+            .iter()
+            .filter(|e| e.operator == c.name)
+            .filter_map(|e| match e.kind {
+                EventKind::Fell {
+                    direction,
+                    direction_deg,
+                } => Some((e.secs, direction, direction_deg)),
+                _ => None,
+            })
+            .collect();
+        assert_eq!(fell_events.len(), 1);
+        assert_eq!(fell_events[0].0, fall as f64 * dt);
+        assert_eq!(fell_events[0].1, c.direction);
+        assert!(
+            (fell_events[0].2 - deg).abs() < 1e-9,
+            "{}: direction {} vs {deg}",
+            c.name,
+            fell_events[0].2
+        );
+
+        // Down: the first step that starts with the head or hip in the floor.
+        let down = states
+            .iter()
+            .position(|ops| ops[i].state.mode == OperatorMode::Down)
+            .expect("down");
+        let touching = |ops: &SimOperator| {
+            [ParticleKind::Head, ParticleKind::Hip]
+                .into_iter()
+                .filter(|k| ops.geometry.position(*k).z < ops.body.particle_radius_m(*k))
+                .collect::<Vec<_>>()
+        };
+        assert!(
+            touching(&states[down - 2][i]).is_empty(),
+            "{}: in the floor a step early",
+            c.name
+        );
+        let touched = touching(&states[down - 1][i]);
+        assert!(!touched.is_empty());
+        let down_particle = summary
+            .events
+            .iter()
+            .find_map(|e| match e.kind {
+                EventKind::Down { particle } if e.operator == c.name => Some((e.secs, particle)),
+                _ => None,
+            })
+            .expect("a down event");
+        assert!(touched.contains(&down_particle.1));
+        assert_eq!(down_particle.0, (down - 1) as f64 * dt);
+        assert_eq!(op.down_secs, Some((down - 1) as f64 * dt));
+        // Frozen where it lies, for the rest of the run.
+        let frozen = states[down - 1][i].geometry.position_m;
+        for ops in &states[down..] {
+            assert_eq!(ops[i].state.mode, OperatorMode::Down);
+            assert_eq!(
+                ops[i].geometry.position_m, frozen,
+                "{}: moved after it was down",
+                c.name
+            );
+            assert_eq!(ops[i].geometry.velocity_m_s, [DVec3::ZERO; 3]);
+        }
+        // The floor impact is reported apart from contacts.
+        let impact = op.peak_floor_impact_n.all()[down_particle.1.index()];
+        assert!(
+            impact.magnitude > 1000.0,
+            "{}: floor impact {} N",
+            c.name,
+            impact.magnitude
+        );
+        assert_eq!(impact.magnitude_secs, op.down_secs);
+        for peak in op.peak_contact_force_n.all() {
+            assert_eq!(
+                peak.magnitude, 0.0,
+                "{}: the floor impact leaked into the contact peaks",
+                c.name
+            );
+        }
+        assert_eq!(op.first_contact_secs, None);
+        let last = &states[down - 1][i];
+        let v = last.geometry.velocity_m_s[down_particle.1.index()];
+        eprintln!(
+            "{}: fell {:?} ({deg:.1}°) at {:.4} s, {:?} hit the floor at {:.4} s at {:.2} m/s (vertical {:.2} m/s; θ1 {:.1}°, θ̇1 {:.1} rad/s) with {:.0} N (vertical {:.0} N)",
+            c.name,
+            c.direction,
+            fall as f64 * dt,
+            down_particle.1,
+            down_particle.0,
+            v.length(),
+            v.z,
+            last.state
+                .sagittal
+                .theta1_rad
+                .to_degrees()
+                .abs()
+                .max(last.state.frontal.theta1_rad.to_degrees().abs()),
+            last.state
+                .sagittal
+                .theta1_rate_rad_s
+                .abs()
+                .max(last.state.frontal.theta1_rate_rad_s.abs()),
+            impact.magnitude,
+            impact.vertical
+        );
+    }
+}
