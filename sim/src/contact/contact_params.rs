@@ -13,9 +13,9 @@ pub struct ContactParams {
     pub hip: ParticleStiffness,
     /// Foot particle.
     pub foot: ParticleStiffness,
-    /// Between particles of two operators.
+    /// Between particles of two operators, a body lying on the floor included.
     pub body_body: PairParams,
-    /// Between a particle and a wall or furniture (or a body lying on the floor).
+    /// Between a particle and a wall or furniture.
     pub body_obstacle: PairParams,
     /// Between a falling body's head or hip and the floor.
     pub body_floor: PairParams,

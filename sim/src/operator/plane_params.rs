@@ -89,8 +89,12 @@ impl PlaneParams {
 /// replaces the plane's default. Forward-backward and left-right have
 /// different defaults, so a plain `#[serde(default)]` would give the frontal
 /// plane the sagittal hip spring.
+///
+/// It goes by the name `PlaneParams`, because files written with struct
+/// names (as the editor saves them) name the plane `PlaneParams(…)`, and RON
+/// rejects a struct name that differs from the one it reads into.
 #[derive(Clone, Debug, Default, Deserialize, schemars::JsonSchema)]
-#[serde(deny_unknown_fields)]
+#[serde(rename = "PlaneParams", deny_unknown_fields)]
 pub struct PlaneParamsPatch {
     /// See [`PlaneParams::cart_viscosity_n_s_per_m`].
     pub cart_viscosity_n_s_per_m: Option<f64>,

@@ -149,7 +149,9 @@ pub fn write_document<T: Serialize>(value: &T, format: DocumentFormat) -> String
 }
 
 fn ron_options() -> ron::Options {
-    ron::Options::default()
+    // A body's planes are read into patches of optional fields; files (and
+    // `write_document`) give them as plain numbers, `step_out_m: 0.6`.
+    ron::Options::default().with_default_extension(ron::extensions::Extensions::IMPLICIT_SOME)
 }
 
 /// serde_json appends " at line L column C"; we report the position ourselves.

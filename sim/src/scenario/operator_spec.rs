@@ -30,7 +30,9 @@ pub struct OperatorSpec {
     #[serde(default)]
     pub stature: Option<Stature>,
     /// Body parameters; any field left out keeps the default of MODEL.md §2.4.
-    #[serde(default)]
+    /// A default body is not written out, so saved files stay as short as
+    /// hand-written ones.
+    #[serde(default, skip_serializing_if = "OperatorSpec::body_is_default")]
     pub body: Body,
 }
 
@@ -40,6 +42,10 @@ impl OperatorSpec {
 
     fn default_walking_speed_m_s() -> f64 {
         Self::DEFAULT_WALKING_SPEED_M_S
+    }
+
+    fn body_is_default(body: &Body) -> bool {
+        *body == Body::default()
     }
 
     /// A standing operator with the default body.
