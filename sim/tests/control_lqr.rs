@@ -130,11 +130,10 @@ fn default_weights_give_the_closed_loop_eigenvalues_of_model_3_1() {
 /// relative to `‖Q‖` the residual is evaluation noise for such weights: the
 /// same `P` in another product order can give 1.2e-9.
 ///
-/// Further out the solver is not robust: with every weight drawn up to 10^1.5
-/// either side of its default, `Lqr::solve` rejects 75 of 3000 sets (8 of
-/// them because the sign iteration does not converge), and at 10^3 either
-/// side 864 of 3000, with backward errors up to 1e-7. That is reported, not
-/// tested here.
+/// Further out: with every weight drawn up to 10^1.5 either side of its
+/// default, `Lqr::solve` accepts all of 3000 sets (worst residual 3.7e-10 of
+/// the terms); at 10^3 either side it rejects about one in eight with a
+/// residual a little above 1e-9, which is an error, not a wrong answer.
 #[test]
 fn riccati_solver_is_accurate_over_a_range_of_weights_and_bodies() {
     let mut rng = XorShift::new(0x1a_0001);

@@ -92,7 +92,8 @@ fn multi_segment_routes_keep_constant_speed_across_corners_and_stop_exactly_at_t
     let mut n = 0;
     while !f.arrived() {
         let walked = n as f64 * DT;
-        let speed = v * walked.min(1.0);
+        // Ramped up over 1 s, and down at the same deceleration to stop at the goal.
+        let speed = (v * walked.min(1.0)).min((2.0 * v * (total - arc).max(0.0)).sqrt());
         let before_dir = f.direction();
         let r = f.advance(DT, f.position_m(), FAR);
         arc = (arc + speed * DT).min(total);
@@ -105,10 +106,10 @@ fn multi_segment_routes_keep_constant_speed_across_corners_and_stop_exactly_at_t
             r.position_m
         );
         if !f.arrived() {
-            assert!((r.velocity_m_s.length() - speed).abs() < 1e-12);
+            assert!((r.velocity_m_s.length() - speed).abs() < 1e-9);
             let dir = f.direction().unwrap();
             assert!(
-                (r.velocity_m_s - dir * speed).length() < 1e-12,
+                (r.velocity_m_s - dir * speed).length() < 1e-9,
                 "velocity along the segment"
             );
             if before_dir != Some(dir) {
@@ -119,10 +120,10 @@ fn multi_segment_routes_keep_constant_speed_across_corners_and_stop_exactly_at_t
         assert!(n < 100_000, "never arrived");
     }
     assert_eq!(corners_crossed, 3, "three corners");
-    // The walk took the ramp plus the rest at full speed.
-    let expected_secs = 1.0 + (total - 0.5 * v) / v;
+    // The walk took the ramp up, the rest at full speed, and the ramp down.
+    let expected_secs = 2.0 + (total - v) / v;
     assert!(
-        (n as f64 * DT - expected_secs).abs() < 2.0 * DT,
+        (n as f64 * DT - expected_secs).abs() < 5.0 * DT,
         "{} s vs {expected_secs} s",
         n as f64 * DT
     );

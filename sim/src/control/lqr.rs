@@ -9,7 +9,10 @@ pub struct Lqr {
     pub p: SMatrix<f64, 6, 6>,
     /// The gains `K = R⁻¹BᵀP`, so that `u = −K x`.
     pub k: SMatrix<f64, 2, 6>,
-    /// `‖AᵀP + PA − PBR⁻¹BᵀP + Q‖_F / ‖Q‖_F`.
+    /// The Riccati residual relative to the size of its terms:
+    /// `‖AᵀP + PA − PSP + Q‖_F / (‖AᵀP‖_F + ‖PA‖_F + ‖PSP‖_F + ‖Q‖_F)`.
+    /// Relative to `‖Q‖` alone it would be rounding noise for weights far
+    /// from the defaults, where the terms are many times `‖Q‖`.
     pub relative_residual: f64,
     /// Eigenvalues of `A − BK`, s⁻¹.
     pub closed_loop_eigenvalues: Vec<Complex<f64>>,
@@ -31,7 +34,7 @@ impl Lqr {
         let r_inv = SMatrix::<f64, 2, 2>::from_diagonal(&SVector::from(r_diag.map(|w| 1.0 / w)));
         let s = plane.b * r_inv * plane.b.transpose();
         let p = solve_care(&plane.a, &s, &q)?;
-        let relative_residual = care_residual(&plane.a, &s, &q, &p) / q.norm();
+        let relative_residual = care_residual(&plane.a, &s, &q, &p);
         if !(relative_residual < 1e-9) {
             return Err(ControlError::NoSolution {
                 residual: relative_residual,
@@ -61,14 +64,17 @@ pub fn closed_loop_eigenvalues(plane: &LinearPlane, k: &SMatrix<f64, 2, 6>) -> V
     closed.complex_eigenvalues().iter().copied().collect()
 }
 
-/// `‖AᵀP + PA − PSP + Q‖_F` with `S = BR⁻¹Bᵀ`.
+/// The residual of `AᵀP + PA − PSP + Q = 0` relative to the size of its
+/// terms, with `S = BR⁻¹Bᵀ`.
 fn care_residual(
     a: &SMatrix<f64, 6, 6>,
     s: &SMatrix<f64, 6, 6>,
     q: &SMatrix<f64, 6, 6>,
     p: &SMatrix<f64, 6, 6>,
 ) -> f64 {
-    (a.transpose() * p + p * a - p * s * p + q).norm()
+    let (atp, pa, psp) = (a.transpose() * p, p * a, p * s * p);
+    let scale = atp.norm() + pa.norm() + psp.norm() + q.norm();
+    (atp + pa - psp + q).norm() / scale.max(f64::MIN_POSITIVE)
 }
 
 /// The stabilising solution of the continuous algebraic Riccati equation
@@ -93,7 +99,7 @@ pub fn solve_care(
     h.view_mut((N, N), (N, N)).copy_from(&(-a.transpose()));
 
     let mut z = h;
-    let mut converged = false;
+    let mut last_change = f64::INFINITY;
     for _ in 0..100 {
         let inv = z.clone().try_inverse().ok_or_else(|| fail(f64::INFINITY))?;
         // Determinant scaling makes the iteration converge in a few dozen steps.
@@ -106,12 +112,14 @@ pub fn solve_care(
         let next = (&z / c + &inv * c) * 0.5;
         let change = (&next - &z).norm() / next.norm();
         z = next;
-        if change < 1e-13 {
-            converged = true;
+        last_change = change;
+        // The iteration stalls at rounding level, which varies with the
+        // conditioning; the Newton steps below polish what it leaves.
+        if change < 1e-12 {
             break;
         }
     }
-    if !converged {
+    if !(last_change < 1e-6) {
         return Err(fail(f64::INFINITY));
     }
     // W [I; P] = −[I; P]  ⇒  [W12; W22 + I] P = −[W11 + I; W21].

@@ -17,8 +17,9 @@ pub struct PlaneController {
     pub step_out_m: f64,
 }
 
-/// What the controller asks of one plane in one step.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
+/// What the controller asks of one plane in one step. The default is no
+/// control at all (and no step-out limit acting).
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ControlOutput {
     /// `wf · fc`, the cart force that acts, N.
     pub cart_force_n: f64,
@@ -26,6 +27,16 @@ pub struct ControlOutput {
     pub hip_torque_n_m: f64,
     /// `wf`: 1, or 0 while the CoP is past the step-out limit and `fc` would push it further.
     pub wf: f64,
+}
+
+impl Default for ControlOutput {
+    fn default() -> Self {
+        Self {
+            cart_force_n: 0.0,
+            hip_torque_n_m: 0.0,
+            wf: 1.0,
+        }
+    }
 }
 
 impl PlaneController {

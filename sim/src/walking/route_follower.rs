@@ -13,9 +13,16 @@ pub struct RouteReference {
 /// operator's walking speed, ramped up over [`Self::RAMP_SECS`], waits while
 /// it leads the CoP by more than the step-out limit, and stops at the goal
 /// (MODEL.md §3.2).
+///
+/// The reference slows down over the last stretch as it sped up, at the
+/// same constant deceleration, so that it comes to rest at the goal: a
+/// reference stopping dead from walking speed made the CoP overshoot the
+/// goal by about a quarter of a metre.
 #[derive(Clone, Debug, PartialEq)]
 pub struct RouteFollower {
     points_m: Vec<DVec2>,
+    /// Length of the route from each point to the goal, m.
+    to_goal_m: Vec<f64>,
     segment: usize,
     position_m: DVec2,
     walking_speed_m_s: f64,
@@ -35,7 +42,12 @@ impl RouteFollower {
                 points_m.push(*p);
             }
         }
+        let mut to_goal_m = vec![0.0; points_m.len()];
+        for i in (0..points_m.len().saturating_sub(1)).rev() {
+            to_goal_m[i] = to_goal_m[i + 1] + points_m[i].distance(points_m[i + 1]);
+        }
         Self {
+            to_goal_m,
             points_m,
             segment: 0,
             position_m: start_m,
@@ -102,7 +114,10 @@ impl RouteFollower {
             return self.still();
         }
         let ramp = (walked_secs / Self::RAMP_SECS).clamp(0.0, 1.0);
-        let speed = self.walking_speed_m_s * ramp;
+        let deceleration = self.walking_speed_m_s / Self::RAMP_SECS;
+        let left_m = self.position_m.distance(self.points_m[self.segment + 1]) + self.to_goal_m[self.segment + 1];
+        let stopping = (2.0 * deceleration * left_m).sqrt();
+        let speed = (self.walking_speed_m_s * ramp).min(stopping);
         let mut remaining = speed * dt_secs;
         while remaining > 0.0 && !self.arrived() {
             let end = self.points_m[self.segment + 1];
