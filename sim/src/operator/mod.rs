@@ -3,6 +3,7 @@
 mod body;
 mod contact_formulation;
 mod operator_state;
+mod operator_trig;
 mod particle;
 mod plane_coefficients;
 mod plane_dynamics;
@@ -11,7 +12,8 @@ mod plane_params;
 pub use body::{Body, Stature};
 pub use contact_formulation::ContactFormulation;
 pub use operator_state::{OperatorMode, OperatorState, Plane, PlaneState};
-pub use particle::{ParticleGeometry, ParticleKind};
+pub use operator_trig::{OperatorTrig, PlaneTrig};
+pub use particle::{ParticleGeometry, ParticleKind, ParticleKinematics};
 pub use plane_coefficients::PlaneCoefficients;
-pub use plane_dynamics::{PlaneAccelerations, PlaneForces, plane_accelerations};
+pub use plane_dynamics::{PlaneAccelerations, PlaneForces, plane_accelerations, plane_accelerations_with_trig};
 pub use plane_params::{PlaneControl, PlaneParams, PlaneParamsPatch};

@@ -1,7 +1,7 @@
 use glam::{DVec2, DVec3};
 use serde::{Deserialize, Serialize};
 
-use super::{Body, OperatorState};
+use super::{Body, OperatorState, OperatorTrig};
 
 /// Where a distinct-element particle sits on the body (MODEL.md §4).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
@@ -52,13 +52,20 @@ pub struct ParticleGeometry {
 impl ParticleGeometry {
     /// The geometry of `state` for `body` (MODEL.md §2.2).
     pub fn new(body: &Body, state: &OperatorState) -> Self {
-        let f2 = state.forward();
+        Self::with_trig(body, state, &OperatorTrig::of(state))
+    }
+
+    /// [`Self::new`] with the state's sines and cosines already at hand.
+    // Inlined so that a caller keeping only positions and velocities does not
+    // copy the Jacobian out (it showed up as memmove in the standing benchmark).
+    #[inline(always)]
+    pub fn with_trig(body: &Body, state: &OperatorState, trig: &OperatorTrig) -> Self {
+        let f2 = trig.forward;
         let ef = DVec3::new(f2.x, f2.y, 0.0);
         let el = DVec3::new(-f2.y, f2.x, 0.0);
-        let (s1f, c1f) = state.sagittal.theta1_rad.sin_cos();
-        let (s2f, c2f) = state.sagittal.theta2_rad.sin_cos();
-        let (s1l, c1l) = state.frontal.theta1_rad.sin_cos();
-        let (s2l, c2l) = state.frontal.theta2_rad.sin_cos();
+        let [sag, fro] = trig.planes;
+        let (s1f, c1f, s2f, c2f) = (sag.sin1, sag.cos1, sag.sin2, sag.cos2);
+        let (s1l, c1l, s2l, c2l) = (fro.sin1, fro.cos1, fro.sin2, fro.cos2);
         let l1 = body.leg_length_m;
         let l2 = body.trunk_length_m;
         let p = DVec3::new(state.cop_m.x, state.cop_m.y, 0.0);
@@ -78,7 +85,7 @@ impl ParticleGeometry {
             [ef, zero, zero, el, zero, zero],
         ];
 
-        let q_dot = generalised_velocities(state);
+        let q_dot = generalised_velocities(state, f2);
         let velocity_m_s = jacobian.map(|columns| {
             columns
                 .iter()
@@ -89,15 +96,6 @@ impl ParticleGeometry {
             position_m: [head, hip, foot],
             velocity_m_s,
             jacobian,
-        }
-    }
-
-    /// A body lying still where it fell: fixed particles, zero velocities, no Jacobian.
-    pub fn frozen(position_m: [DVec3; 3]) -> Self {
-        Self {
-            position_m,
-            velocity_m_s: [DVec3::ZERO; 3],
-            jacobian: [[DVec3::ZERO; 6]; 3],
         }
     }
 
@@ -123,8 +121,7 @@ impl ParticleGeometry {
 }
 
 /// `q̇ = (ξ̇f, θ̇1f, θ̇2f, ξ̇l, θ̇1l, θ̇2l)` with `ξ̇ = ṗ · e` (MODEL.md §2.2).
-pub(crate) fn generalised_velocities(state: &OperatorState) -> [f64; 6] {
-    let f: DVec2 = state.forward();
+fn generalised_velocities(state: &OperatorState, f: DVec2) -> [f64; 6] {
     let l = f.perp();
     [
         state.cop_velocity_m_s.dot(f),
@@ -134,4 +131,38 @@ pub(crate) fn generalised_velocities(state: &OperatorState) -> [f64; 6] {
         state.frontal.theta1_rate_rad_s,
         state.frontal.theta2_rate_rad_s,
     ]
+}
+
+/// The particle centres and velocities of one operator, without the Jacobian:
+/// what a running simulation keeps per operator between steps, the Jacobian
+/// being needed only in the steps that have contact forces.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ParticleKinematics {
+    /// Particle centres in the floor frame, m, indexed by [`ParticleKind::index`].
+    pub position_m: [DVec3; 3],
+    /// Particle centre velocities relative to the floor, m/s.
+    pub velocity_m_s: [DVec3; 3],
+}
+
+impl ParticleKinematics {
+    /// The kinematics of a full geometry.
+    pub fn of(geometry: &ParticleGeometry) -> Self {
+        Self {
+            position_m: geometry.position_m,
+            velocity_m_s: geometry.velocity_m_s,
+        }
+    }
+
+    /// A body lying still where it fell.
+    pub fn frozen(position_m: [DVec3; 3]) -> Self {
+        Self {
+            position_m,
+            velocity_m_s: [DVec3::ZERO; 3],
+        }
+    }
+
+    /// The centre of a particle, m.
+    pub fn position(&self, kind: ParticleKind) -> DVec3 {
+        self.position_m[kind.index()]
+    }
 }

@@ -1,4 +1,4 @@
-use super::{PlaneCoefficients, PlaneState};
+use super::{PlaneCoefficients, PlaneState, PlaneTrig};
 
 /// Everything that pushes on one planar pendulum besides gravity, inertia and
 /// its own viscosity: the control inputs and the contact generalised forces
@@ -38,8 +38,34 @@ pub fn plane_accelerations(
     gravity_m_s2: f64,
     forces: &PlaneForces,
 ) -> PlaneAccelerations {
-    let (s1, c1) = state.theta1_rad.sin_cos();
-    let (s2, c2) = state.theta2_rad.sin_cos();
+    plane_accelerations_with_trig(
+        c,
+        state,
+        &PlaneTrig::of(state),
+        xi_dot_m_s,
+        floor_m_s2,
+        gravity_m_s2,
+        forces,
+    )
+}
+
+/// [`plane_accelerations`] with the sines and cosines of the state's angles
+/// already at hand.
+pub fn plane_accelerations_with_trig(
+    c: &PlaneCoefficients,
+    state: &PlaneState,
+    trig: &PlaneTrig,
+    xi_dot_m_s: f64,
+    floor_m_s2: f64,
+    gravity_m_s2: f64,
+    forces: &PlaneForces,
+) -> PlaneAccelerations {
+    let PlaneTrig {
+        sin1: s1,
+        cos1: c1,
+        sin2: s2,
+        cos2: c2,
+    } = *trig;
     let w1 = state.theta1_rate_rad_s;
     let w2 = state.theta2_rate_rad_s;
     let tau_p = c.hip_spring_torque(state.theta1_rad, state.theta2_rad);

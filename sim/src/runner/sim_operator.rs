@@ -3,8 +3,8 @@ use glam::{DVec2, DVec3};
 use crate::contact::{ContactBody, Posture};
 use crate::control::{ControlError, ControlOutput, PlaneController};
 use crate::operator::{
-    Body, ContactFormulation, OperatorMode, OperatorState, ParticleGeometry, ParticleKind, Plane, PlaneCoefficients,
-    PlaneForces, plane_accelerations,
+    Body, ContactFormulation, OperatorMode, OperatorState, OperatorTrig, ParticleGeometry, ParticleKind,
+    ParticleKinematics, Plane, PlaneCoefficients, PlaneForces, plane_accelerations_with_trig,
 };
 use crate::runner::FallDirection;
 use crate::scenario::ResolvedOperator;
@@ -52,10 +52,11 @@ pub struct SimOperator {
     pub state: OperatorState,
     /// The current CoP reference.
     pub reference: RouteReference,
-    /// Particle centres, velocities and Jacobian of the current state.
-    pub geometry: ParticleGeometry,
+    /// Particle centres and velocities of the current state.
+    pub geometry: ParticleKinematics,
     /// The last control of each plane, sagittal first.
     pub control: [ControlOutput; 2],
+    trig: OperatorTrig,
     coefficients: [PlaneCoefficients; 2],
     controllers: [PlaneController; 2],
     apparent_mass_kg: [f64; 3],
@@ -69,17 +70,30 @@ impl SimOperator {
 
     /// An operator standing upright at its start.
     pub fn new(spec: &ResolvedOperator) -> Result<Self, ControlError> {
+        let controllers = Self::controllers(&spec.body)?;
+        Ok(Self::with_controllers(spec, controllers))
+    }
+
+    /// The balance controllers of a body, sagittal then frontal (MODEL.md §3.1).
+    pub fn controllers(body: &Body) -> Result<[PlaneController; 2], ControlError> {
+        let [sagittal, frontal] = Plane::ALL.map(|plane| PlaneCoefficients::new(body, body.plane(plane)));
+        Ok([
+            PlaneController::new(&sagittal, &body.sagittal, body.gravity_m_s2)?,
+            PlaneController::new(&frontal, &body.frontal, body.gravity_m_s2)?,
+        ])
+    }
+
+    /// An operator standing upright at its start, with controllers already
+    /// made for its body (a crowd of like bodies shares one LQR solution).
+    pub fn with_controllers(spec: &ResolvedOperator, controllers: [PlaneController; 2]) -> Self {
         let body = spec.body.clone();
         let coefficients = Plane::ALL.map(|plane| PlaneCoefficients::new(&body, body.plane(plane)));
-        let controllers = [
-            PlaneController::new(&coefficients[0], &body.sagittal, body.gravity_m_s2)?,
-            PlaneController::new(&coefficients[1], &body.frontal, body.gravity_m_s2)?,
-        ];
         let apparent_mass_kg = ParticleKind::ALL.map(|kind| coefficients[0].apparent_mass_kg(kind));
         let state = OperatorState::upright(spec.start_m, spec.heading_rad);
-        let geometry = ParticleGeometry::new(&body, &state);
+        let trig = OperatorTrig::of(&state);
+        let geometry = ParticleKinematics::of(&ParticleGeometry::with_trig(&body, &state, &trig));
         let route = RouteFollower::new(spec.start_m, &spec.route_m, spec.walking_speed_m_s);
-        Ok(Self {
+        Self {
             name: spec.name.clone(),
             reference: RouteReference {
                 position_m: spec.start_m,
@@ -89,12 +103,13 @@ impl SimOperator {
             state,
             geometry,
             control: [ControlOutput::default(); 2],
+            trig,
             coefficients,
             controllers,
             apparent_mass_kg,
             route,
             reaction_delay_secs: spec.reaction_delay_secs,
-        })
+        }
     }
 
     /// The goal, or the start for an operator who stands.
@@ -110,7 +125,13 @@ impl SimOperator {
     /// Replaces the state, e.g. to start a test from a lean or a velocity.
     pub fn set_state(&mut self, state: OperatorState) {
         self.state = state;
-        self.geometry = ParticleGeometry::new(&self.body, &self.state);
+        self.update_geometry();
+    }
+
+    /// Recomputes what depends on the state: its trigonometry and the particles.
+    fn update_geometry(&mut self) {
+        self.trig = OperatorTrig::of(&self.state);
+        self.geometry = ParticleKinematics::of(&ParticleGeometry::with_trig(&self.body, &self.state, &self.trig));
     }
 
     /// What the contact search needs to know about this operator.
@@ -147,7 +168,7 @@ impl SimOperator {
                 if let Some(particle) = floor_touch {
                     self.state.mode = OperatorMode::Down;
                     self.state.cop_velocity_m_s = DVec2::ZERO;
-                    self.geometry = ParticleGeometry::frozen(self.geometry.position_m);
+                    self.geometry = ParticleKinematics::frozen(self.geometry.position_m);
                     events.down = Some(particle);
                     return events;
                 }
@@ -177,7 +198,7 @@ impl SimOperator {
                 events.reached_goal = true;
             }
         }
-        self.geometry = ParticleGeometry::new(&self.body, &self.state);
+        self.update_geometry();
         if self.state.mode.is_controlled() && self.has_fallen() {
             self.state.mode = OperatorMode::Falling;
             self.control = [ControlOutput::default(); 2];
@@ -204,9 +225,14 @@ impl SimOperator {
 
     /// One semi-implicit Euler step of both planes (MODEL.md §2.1-2.3, §6).
     fn integrate(&mut self, ctx: &StepContext, forces_n: &[DVec3; 3]) {
-        let generalised = ctx
-            .formulation
-            .generalised_forces(&self.body, &self.state, &self.geometry, forces_n);
+        // Most steps have no contact, and then no need of the Jacobian.
+        let generalised = if forces_n.iter().all(|f| *f == DVec3::ZERO) {
+            [[0.0; 3]; 2]
+        } else {
+            let geometry = ParticleGeometry::with_trig(&self.body, &self.state, &self.trig);
+            ctx.formulation
+                .generalised_forces(&self.body, &self.state, &geometry, forces_n)
+        };
         let gravity = if ctx.vertical_motion {
             self.body.gravity_m_s2 + ctx.floor_m_s2.z
         } else {
@@ -217,7 +243,10 @@ impl SimOperator {
         let mut angular = [[0.0; 2]; 2];
         for plane in Plane::ALL {
             let i = plane.index();
-            let e = self.state.axis(plane);
+            let e = match plane {
+                Plane::Sagittal => self.trig.forward,
+                Plane::Frontal => self.trig.left(),
+            };
             let xi = self.state.cop_m.dot(e);
             let xi_dot = self.state.cop_velocity_m_s.dot(e);
             let ps = *self.state.plane(plane);
@@ -249,7 +278,15 @@ impl SimOperator {
                 generalised: generalised[i],
             };
             let floor = ctx.floor_m_s2.x * e.x + ctx.floor_m_s2.y * e.y;
-            let a = plane_accelerations(&self.coefficients[i], &ps, xi_dot, floor, gravity, &plane_forces);
+            let a = plane_accelerations_with_trig(
+                &self.coefficients[i],
+                &ps,
+                &self.trig.planes[i],
+                xi_dot,
+                floor,
+                gravity,
+                &plane_forces,
+            );
             cop_acceleration += e * a.xi_m_s2;
             angular[i] = [a.theta1_rad_s2, a.theta2_rad_s2];
         }

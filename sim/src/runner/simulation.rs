@@ -42,11 +42,21 @@ impl Simulation {
 
     /// A simulation of a resolved scenario at time 0.
     pub fn new(scenario: Arc<ResolvedScenario>) -> Result<Self, ControlError> {
-        let operators = scenario
-            .operators
-            .iter()
-            .map(SimOperator::new)
-            .collect::<Result<Vec<_>, _>>()?;
+        // Like bodies share their controllers: a crowd of default bodies
+        // solves the Riccati equation once, not once per operator.
+        let mut solved: Vec<(&crate::operator::Body, [crate::control::PlaneController; 2])> = Vec::new();
+        let mut operators = Vec::with_capacity(scenario.operators.len());
+        for spec in &scenario.operators {
+            let controllers = match solved.iter().find(|(body, _)| **body == spec.body) {
+                Some((_, c)) => c.clone(),
+                None => {
+                    let c = SimOperator::controllers(&spec.body)?;
+                    solved.push((&spec.body, c.clone()));
+                    c
+                }
+            };
+            operators.push(SimOperator::with_controllers(spec, controllers));
+        }
         let dt = scenario.scenario.dt_secs;
         let steps_total = (scenario.duration_secs / dt).round() as u64;
         let steps_per_frame = ((1.0 / (scenario.scenario.output_rate_hz * dt)).round() as u64).max(1);
@@ -162,7 +172,10 @@ impl Simulation {
             *events = op.advance(&ctx, &forces.applied_n[i], touches[i]);
         };
         // A one-thread pool would only add a hand-over per step.
-        let threads = self.pool.as_ref().map_or_else(rayon::current_num_threads, |p| p.current_num_threads());
+        let threads = self
+            .pool
+            .as_ref()
+            .map_or_else(rayon::current_num_threads, |p| p.current_num_threads());
         if self.operators.len() >= Self::PARALLEL_MIN_OPERATORS && threads > 1 {
             let operators = &mut self.operators;
             let step_events = &mut self.step_events;

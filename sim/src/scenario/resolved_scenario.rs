@@ -183,8 +183,9 @@ pub fn check_scenario(
         issues.error("operators", "a scenario needs at least one operator");
     }
     let mut operators = Vec::new();
+    let mut solved = Vec::new();
     for (i, spec) in scenario.operators.iter().enumerate() {
-        if let Some(op) = check_operator(spec, i, layout, obstacles, issues) {
+        if let Some(op) = check_operator(spec, i, layout, obstacles, &mut solved, issues) {
             operators.push(op);
         }
     }
@@ -225,6 +226,7 @@ fn check_operator(
     i: usize,
     layout: &Layout,
     obstacles: &ObstacleSet,
+    solved: &mut Vec<(Body, [Option<String>; 2])>,
     issues: &mut Issues,
 ) -> Option<ResolvedOperator> {
     let p = format!("operators[{i}]");
@@ -277,15 +279,28 @@ fn check_operator(
     if issues.errors.len() > before {
         return None;
     }
-    for plane in Plane::ALL {
-        let params = body.plane(plane);
-        let coefficients = PlaneCoefficients::new(&body, params);
-        if let Err(e) = PlaneController::new(&coefficients, params, body.gravity_m_s2) {
+    // A crowd of like bodies needs one Riccati solution, not one each.
+    let verdicts = match solved.iter().find(|(b, _)| *b == body) {
+        Some((_, verdicts)) => verdicts.clone(),
+        None => {
+            let verdicts = Plane::ALL.map(|plane| {
+                let params = body.plane(plane);
+                let coefficients = PlaneCoefficients::new(&body, params);
+                PlaneController::new(&coefficients, params, body.gravity_m_s2)
+                    .err()
+                    .map(|e| e.to_string())
+            });
+            solved.push((body.clone(), verdicts.clone()));
+            verdicts
+        }
+    };
+    for (plane, verdict) in Plane::ALL.into_iter().zip(verdicts) {
+        if let Some(e) = verdict {
             let name = match plane {
                 Plane::Sagittal => "sagittal",
                 Plane::Frontal => "frontal",
             };
-            issues.error(format!("{p}.body.{name}.control"), e.to_string());
+            issues.error(format!("{p}.body.{name}.control"), e);
         }
     }
     let start_m = DVec2::from(spec.start_m);

@@ -1,0 +1,52 @@
+use glam::DVec2;
+
+use super::{OperatorState, PlaneState};
+
+/// Sines and cosines of one plane's angles.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct PlaneTrig {
+    /// `sin θ1`.
+    pub sin1: f64,
+    /// `cos θ1`.
+    pub cos1: f64,
+    /// `sin θ2`.
+    pub sin2: f64,
+    /// `cos θ2`.
+    pub cos2: f64,
+}
+
+impl PlaneTrig {
+    /// The trigonometry of `state`'s angles.
+    pub fn of(state: &PlaneState) -> Self {
+        let (sin1, cos1) = state.theta1_rad.sin_cos();
+        let (sin2, cos2) = state.theta2_rad.sin_cos();
+        Self { sin1, cos1, sin2, cos2 }
+    }
+}
+
+/// Every sine and cosine an operator's step needs: the heading's axes and
+/// both planes' angles. A step evaluates the equations at the state the
+/// last step's particle positions were computed for, so computing these
+/// once per state saves half the trigonometry of the hot path.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct OperatorTrig {
+    /// `e_f = (cos ψ, sin ψ)`.
+    pub forward: DVec2,
+    /// Sagittal then frontal.
+    pub planes: [PlaneTrig; 2],
+}
+
+impl OperatorTrig {
+    /// The trigonometry of `state`.
+    pub fn of(state: &OperatorState) -> Self {
+        Self {
+            forward: state.forward(),
+            planes: [PlaneTrig::of(&state.sagittal), PlaneTrig::of(&state.frontal)],
+        }
+    }
+
+    /// `e_l = (−sin ψ, cos ψ)`.
+    pub fn left(&self) -> DVec2 {
+        self.forward.perp()
+    }
+}
