@@ -1,6 +1,8 @@
+use std::path::{Path, PathBuf};
+
 use serde::{Deserialize, Serialize};
 
-use crate::ground_motion::{RecordFormat, SyntheticPreset};
+use crate::ground_motion::{GroundMotion, GroundMotionError, RecordFormat, SyntheticPreset, load_record, synthetic};
 
 /// The floor's motion as a scenario describes it (MODEL.md §5).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
@@ -67,4 +69,40 @@ pub enum Scaling {
     /// So that the JMA instrumental intensity of the whole record (before
     /// windowing) is this value.
     JmaIntensity(f64),
+}
+
+impl GroundMotionSpec {
+    /// The record as a run uses it, but whole: loaded (files relative to
+    /// `base`), scaled, and rotated onto the floor axes (MODEL.md §5).
+    pub fn load_unwindowed(&self, base: &Path) -> Result<GroundMotion, GroundMotionError> {
+        let motion = match &self.source {
+            GroundMotionSource::Record { files, format } => {
+                let paths: Vec<PathBuf> = files.iter().map(|f| base.join(f)).collect();
+                load_record(&paths, *format)?
+            }
+            GroundMotionSource::Synthetic { preset, seed } => synthetic(*preset, *seed)?,
+            GroundMotionSource::Still => GroundMotion {
+                dt_secs: 0.01,
+                components_m_s2: [vec![0.0; 2], vec![0.0; 2], vec![0.0; 2]],
+                source: "still floor".to_owned(),
+            },
+        };
+        let motion = match self.scale {
+            Scaling::None => motion,
+            Scaling::Factor(f) => motion.scaled(f),
+            Scaling::PgaGal(gal) => motion.scaled_to_pga(gal * 0.01)?,
+            Scaling::JmaIntensity(i) => motion.scaled_to_jma_intensity(i)?,
+        };
+        Ok(motion.rotated_onto_floor(self.axis_rotation_deg.to_radians()))
+    }
+
+    /// The record exactly as a run uses it: [`Self::load_unwindowed`], then
+    /// the window, re-origined to its start.
+    pub fn load(&self, base: &Path) -> Result<GroundMotion, GroundMotionError> {
+        let motion = self.load_unwindowed(base)?;
+        Ok(match self.window_secs {
+            Some([start, end]) => motion.windowed(start, end),
+            None => motion,
+        })
+    }
 }

@@ -1,4 +1,4 @@
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::sync::Arc;
 
 use glam::DVec2;
@@ -9,7 +9,7 @@ use super::{
     ScenarioError, parse_document, read_text,
 };
 use crate::control::PlaneController;
-use crate::ground_motion::{GroundMotion, load_record, synthetic};
+use crate::ground_motion::GroundMotion;
 use crate::obstacle::{ObstacleBox, ObstacleKind, ObstacleSet};
 use crate::operator::{Body, OperatorState, ParticleGeometry, ParticleKind, Plane, PlaneCoefficients};
 
@@ -446,25 +446,7 @@ fn check_dt(scenario: &Scenario, operators: &[ResolvedOperator], issues: &mut Is
 
 fn load_ground_motion(scenario: &Scenario, base: &Path, issues: &mut Issues) -> Result<GroundMotion, ScenarioError> {
     let spec = &scenario.ground_motion;
-    let mut motion = match &spec.source {
-        GroundMotionSource::Record { files, format } => {
-            let paths: Vec<PathBuf> = files.iter().map(|f| base.join(f)).collect();
-            load_record(&paths, *format)?
-        }
-        GroundMotionSource::Synthetic { preset, seed } => synthetic(*preset, *seed)?,
-        GroundMotionSource::Still => GroundMotion {
-            dt_secs: 0.01,
-            components_m_s2: [vec![0.0; 2], vec![0.0; 2], vec![0.0; 2]],
-            source: "still floor".to_owned(),
-        },
-    };
-    motion = match spec.scale {
-        Scaling::None => motion,
-        Scaling::Factor(f) => motion.scaled(f),
-        Scaling::PgaGal(gal) => motion.scaled_to_pga(gal * 0.01)?,
-        Scaling::JmaIntensity(i) => motion.scaled_to_jma_intensity(i)?,
-    };
-    motion = motion.rotated_onto_floor(spec.axis_rotation_deg.to_radians());
+    let mut motion = spec.load_unwindowed(base)?;
     if let Some([start, end]) = spec.window_secs {
         if start >= motion.duration_secs() {
             issues.error(
