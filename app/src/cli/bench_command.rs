@@ -4,7 +4,7 @@ use std::time::Instant;
 
 use anyhow::Context as _;
 use quakesway_sim::ground_motion::SyntheticPreset;
-use quakesway_sim::runner::{NullSink, Simulation};
+use quakesway_sim::runner::{EventKind, NullSink, Simulation};
 use quakesway_sim::scenario::{
     Furniture, FurnitureKind, GroundMotionSource, GroundMotionSpec, Layout, LayoutSource, OperatorSpec,
     ResolvedScenario, Scaling, Scenario, Wall,
@@ -16,9 +16,13 @@ pub struct BenchArgs {
     /// Operator counts to measure.
     #[arg(long, value_delimiter = ',', default_values_t = [1, 10, 100, 1000])]
     pub operators: Vec<usize>,
-    /// Operator-steps each case aims to simulate (more is steadier).
-    #[arg(long, default_value_t = 10_000_000)]
+    /// Operator-steps each case times at least: a case is run again until
+    /// it has done that many (more is steadier).
+    #[arg(long, default_value_t = 20_000_000)]
     pub operator_steps: u64,
+    /// Simulated seconds per run, from 30 s into the tohoku-like record.
+    #[arg(long, default_value_t = 3.0)]
+    pub secs: f64,
     /// Which benchmark: standing operators, a dense crowd with contacts, or both.
     #[arg(long, value_enum, default_value_t = Case::All)]
     pub case: Case,
@@ -49,23 +53,40 @@ pub fn run(args: &BenchArgs) -> anyhow::Result<()> {
         Case::Standing => &[Case::Standing],
         Case::Crowd => &[Case::Crowd],
     };
-    println!("case      operators    steps   wall_s   operator_steps_per_s   ns_per_operator_step");
+    println!(
+        "case      operators  runs    steps   wall_s   operator_steps_per_s   ns_per_operator_step   contacts   falls"
+    );
     for &case in cases {
         for &n in &args.operators {
-            let steps = (args.operator_steps / n.max(1) as u64).clamp(2_000, 1_000_000);
-            let scenario = match case {
+            let steps = (args.secs / Scenario::DEFAULT_DT_SECS).round().max(1.0) as u64;
+            let scenario = Arc::new(match case {
                 Case::Crowd => crowd(n, steps)?,
                 _ => standing(n, steps)?,
-            };
-            let mut sim = Simulation::new(Arc::new(scenario))?;
-            sim.set_thread_pool(pool.clone());
-            let started = Instant::now();
-            let summary = sim.run(&mut NullSink, u64::MAX, |_| true);
-            let wall = started.elapsed().as_secs_f64();
-            let op_steps = (n as u64 * summary.steps) as f64;
+            });
+            // Every count simulates the same seconds of the same record;
+            // small crowds are run again until the work is worth timing.
+            let runs = args.operator_steps.div_ceil(n.max(1) as u64 * steps).max(1);
+            let mut wall = 0.0;
+            let mut summary = None;
+            for _ in 0..runs {
+                let mut sim = Simulation::new(scenario.clone())?;
+                sim.set_thread_pool(pool.clone());
+                let started = Instant::now();
+                let s = sim.run(&mut NullSink, u64::MAX, |_| true);
+                wall += started.elapsed().as_secs_f64();
+                summary = Some(s);
+            }
+            let Some(summary) = summary else { continue };
+            let op_steps = (runs * n as u64 * summary.steps) as f64;
             let name = if case == Case::Crowd { "crowd" } else { "standing" };
+            let contacts = summary
+                .events
+                .iter()
+                .filter(|e| matches!(e.kind, EventKind::ContactStarted { .. }))
+                .count();
+            let falls = summary.operators.iter().filter(|o| o.fell).count();
             println!(
-                "{name:9} {n:9} {:8} {wall:8.3} {:22.0} {:22.1}",
+                "{name:9} {n:9} {runs:5} {:8} {wall:8.3} {:22.0} {:22.1} {contacts:10} {falls:7}",
                 summary.steps,
                 op_steps / wall,
                 1e9 * wall / op_steps
@@ -115,7 +136,8 @@ fn standing(n: usize, steps: u64) -> anyhow::Result<ResolvedScenario> {
 }
 
 /// Operators packed at 1.5 per m² in a walled room with rows of desks,
-/// walking across it: a crowd in which contacts happen.
+/// alternate rows walking north and south into each other: a crowd in which
+/// contacts happen within the first seconds.
 fn crowd(n: usize, steps: u64) -> anyhow::Result<ResolvedScenario> {
     let spacing = (1.0_f64 / 1.5).sqrt();
     let per_row = ((n as f64).sqrt().ceil() as usize).max(1);
@@ -149,10 +171,14 @@ fn crowd(n: usize, steps: u64) -> anyhow::Result<ResolvedScenario> {
                 let i = operators.len();
                 // Stagger alternate rows so neighbours are not lined up.
                 let x = x0 + 0.5 + c as f64 * spacing + if row % 2 == 1 { 0.5 * spacing } else { 0.0 };
-                let mut op = OperatorSpec::standing(format!("op-{i}"), [x.min(x1 - 0.4), y]);
-                op.goal_m = Some([x.min(x1 - 0.4), y + 2.0 * spacing]);
+                // Rows walk in turn north and south, into each other's path.
+                let x = x.min(x1 - 0.4);
+                let north = row % 2 == 0;
+                let mut op = OperatorSpec::standing(format!("op-{i}"), [x, y]);
+                let goal_y = if north { y + 2.0 * spacing } else { y - 2.0 * spacing };
+                op.goal_m = Some([x, goal_y.clamp(y0 + 0.4, y1 - 0.4)]);
                 op.walking_speed_m_s = 0.4;
-                op.heading_deg = Some(90.0);
+                op.heading_deg = Some(if north { 90.0 } else { 270.0 });
                 operators.push(op);
             }
             y += spacing;

@@ -85,13 +85,13 @@ impl ParticleGeometry {
             [ef, zero, zero, el, zero, zero],
         ];
 
-        let q_dot = generalised_velocities(state, f2);
-        let velocity_m_s = jacobian.map(|columns| {
-            columns
-                .iter()
-                .zip(q_dot)
-                .fold(DVec3::ZERO, |acc, (column, rate)| acc + *column * rate)
-        });
+        // Ṗ = J q̇, written out along the Jacobian's sparsity: the foot moves
+        // with the CoP, the hip adds the legs' rotation, the head the trunk's.
+        let [xf, t1f, t2f, xl, t1l, t2l] = generalised_velocities(state, f2);
+        let foot_v = ef * xf + el * xl;
+        let hip_v = foot_v + d_theta1f * t1f + d_theta1l * t1l;
+        let head_v = hip_v + d_theta2f * t2f + d_theta2l * t2l;
+        let velocity_m_s = [head_v, hip_v, foot_v];
         Self {
             position_m: [head, hip, foot],
             velocity_m_s,

@@ -136,7 +136,8 @@ impl SimOperator {
 
     /// What the contact search needs to know about this operator.
     pub fn contact_body(&self) -> ContactBody {
-        let radius = ParticleKind::ALL.map(|k| self.body.particle_radius_m(k));
+        let b = &self.body;
+        let radius = [b.head_radius_m, b.hip_radius_m, b.foot_radius_m];
         ContactBody {
             position_m: self.geometry.position_m,
             velocity_m_s: self.geometry.velocity_m_s,
