@@ -3,6 +3,8 @@
 //! - [`GroundMotion`]: three components (east, north, up as loaded) on a
 //!   uniform grid, sampled by [`GroundMotion::acceleration_at`], scaled,
 //!   rotated onto the floor, windowed.
+//! - [`GroundDisplacement`]: the floor's displacement from the record, by
+//!   baseline-corrected double integration (for showing the motion).
 //! - [`load_record`]: JMA CSV, K-NET/KiK-net ASCII, PEER AT2 and plain CSV
 //!   files ([`RecordFormat`], [`detect_format`]).
 //! - [`JmaIntensity`], [`JmaClass`]: JMA's instrumental intensity and its classes.
@@ -11,6 +13,7 @@
 
 mod at2_reader;
 mod component;
+mod displacement;
 mod error;
 // The record type's file is named after the type, as every other file here.
 #[allow(clippy::module_inception)]
@@ -29,6 +32,7 @@ mod synthetic_noise;
 mod synthetic_params;
 mod text;
 
+pub use displacement::GroundDisplacement;
 pub use error::GroundMotionError;
 pub use ground_motion::GroundMotion;
 pub use jma_class::JmaClass;
