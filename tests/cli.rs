@@ -50,7 +50,10 @@ fn run_writes_the_documented_summary_and_timeseries() {
     let o = quakesway(&["run", "scenarios/case-b.ron", "--out", out.path().to_str().unwrap()]);
     assert!(o.status.success(), "{}", stderr(&o));
     let stdout = String::from_utf8_lossy(&o.stdout);
-    assert!(stdout.contains("worst contact: "), "the text summary names the worst contact:\n{stdout}");
+    assert!(
+        stdout.contains("worst contact: "),
+        "the text summary names the worst contact:\n{stdout}"
+    );
 
     let summary: Value = serde_json::from_slice(&std::fs::read(out.path().join("summary.json")).unwrap()).unwrap();
     assert_eq!(summary["scenario"], "case-b");
@@ -66,7 +69,10 @@ fn run_writes_the_documented_summary_and_timeseries() {
     for op in operators {
         // At the first step at or after the trigger.
         let started = op["walking_started_secs"].as_f64().unwrap();
-        assert!(started >= trigger && started < trigger + 1e-4, "set off at {started}, trigger {trigger}");
+        assert!(
+            started >= trigger && started < trigger + 1e-4,
+            "set off at {started}, trigger {trigger}"
+        );
         assert_eq!(op["fell"], false);
         assert!(op["fall_secs"].is_null());
         assert!(op.get("reached_goal_secs").is_some());
@@ -110,9 +116,15 @@ fn run_writes_the_documented_summary_and_timeseries() {
     assert!(rows.iter().all(|r| r.len() == header.len()));
     let column = |name: &str| header.iter().position(|h| *h == name).unwrap();
     let hip_fb = column("model-1.hip_force_fb_n");
-    let csv_peak = rows.iter().map(|r| r[hip_fb].parse::<f64>().unwrap().abs()).fold(0.0, f64::max);
+    let csv_peak = rows
+        .iter()
+        .map(|r| r[hip_fb].parse::<f64>().unwrap().abs())
+        .fold(0.0, f64::max);
     let summary_peak = operators[0]["peak_contact_force_n"]["hip"]["fb"].as_f64().unwrap();
-    assert!(csv_peak > 0.0 && csv_peak <= summary_peak + 1e-9, "{csv_peak} vs {summary_peak}");
+    assert!(
+        csv_peak > 0.0 && csv_peak <= summary_peak + 1e-9,
+        "{csv_peak} vs {summary_peak}"
+    );
 }
 
 #[test]
@@ -135,7 +147,11 @@ fn same_scenario_gives_the_same_bytes_on_any_thread_count() {
     for file in ["summary.json", "timeseries.csv"] {
         let first = std::fs::read(a.path().join(file)).unwrap();
         assert_eq!(first, std::fs::read(b.path().join(file)).unwrap(), "{file} twice");
-        assert_eq!(first, std::fs::read(c.path().join(file)).unwrap(), "{file} on two threads");
+        assert_eq!(
+            first,
+            std::fs::read(c.path().join(file)).unwrap(),
+            "{file} on two threads"
+        );
     }
 }
 
@@ -174,7 +190,10 @@ fn invalid_input_exits_2_naming_the_file_the_field_and_the_problem() {
         ),
         (
             "negative-mass.ron",
-            scenario_text(r#"OperatorSpec(name: "a", start_m: (5.0, 5.0), body: (leg_mass_kg: -19.0))"#, ""),
+            scenario_text(
+                r#"OperatorSpec(name: "a", start_m: (5.0, 5.0), body: (leg_mass_kg: -19.0))"#,
+                "",
+            ),
             vec!["operators[0].body.leg_mass_kg", "-19"],
         ),
         (
@@ -185,7 +204,11 @@ fn invalid_input_exits_2_naming_the_file_the_field_and_the_problem() {
             ),
             vec!["operators[0].walking_speed_m_s", "130"],
         ),
-        ("big-step.ron", scenario_text(standing, "dt_secs: 0.01,"), vec!["dt_secs", "stiffest contact"]),
+        (
+            "big-step.ron",
+            scenario_text(standing, "dt_secs: 0.01,"),
+            vec!["dt_secs", "stiffest contact"],
+        ),
         (
             "off-floor.ron",
             scenario_text(r#"OperatorSpec(name: "a", start_m: (50.0, 5.0))"#, ""),
@@ -199,7 +222,11 @@ fn invalid_input_exits_2_naming_the_file_the_field_and_the_problem() {
             ),
             vec!["operators[1].start_m", "overlapping a"],
         ),
-        ("bad-rate.ron", scenario_text(standing, "output_rate_hz: 300.0,"), vec!["output_rate_hz", "whole number"]),
+        (
+            "bad-rate.ron",
+            scenario_text(standing, "output_rate_hz: 300.0,"),
+            vec!["output_rate_hz", "whole number"],
+        ),
         ("not-ron.ron", "Scenario(layout: ".to_owned(), vec!["line 1"]),
     ];
     for (name, text, expected) in cases {
@@ -235,7 +262,10 @@ fn an_operator_inside_furniture_is_named_with_the_furniture() {
     let o = quakesway(&["check", path.to_str().unwrap()]);
     assert_eq!(o.status.code(), Some(2));
     let message = stderr(&o);
-    assert!(message.contains("operators[0].start_m") && message.contains("\"console-3\""), "{message}");
+    assert!(
+        message.contains("operators[0].start_m") && message.contains("\"console-3\""),
+        "{message}"
+    );
 }
 
 #[test]
@@ -258,7 +288,10 @@ fn a_broken_record_is_reported_with_its_line() {
     let o = quakesway(&["run", scenario.to_str().unwrap(), "-q"]);
     assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
     let message = stderr(&o);
-    assert!(message.contains("line 5") && message.contains("broken.AT2"), "{message}");
+    assert!(
+        message.contains("line 5") && message.contains("broken.AT2"),
+        "{message}"
+    );
 }
 
 #[test]
@@ -275,18 +308,38 @@ fn json_scenarios_run_like_ron_ones() {
     // Relative paths resolve against the scenario file: point them back at the repository.
     let fix = |s: &str| repo().join("scenarios").join(s).display().to_string();
     json["layout"]["File"] = Value::String(fix("../layouts/open-floor.ron"));
-    for f in json["ground_motion"]["source"]["Record"]["files"].as_array_mut().unwrap() {
+    for f in json["ground_motion"]["source"]["Record"]["files"]
+        .as_array_mut()
+        .unwrap()
+    {
         *f = Value::String(fix(f.as_str().unwrap()));
     }
     let path = scratch_file(&dir, "standing.json", &serde_json::to_string_pretty(&json).unwrap());
     let a = dir.path().join("json");
     let b = dir.path().join("ron");
-    assert!(quakesway(&["run", path.to_str().unwrap(), "-q", "--out", a.to_str().unwrap()]).status.success());
-    assert!(quakesway(&["run", "scenarios/standing-el-centro.ron", "-q", "--out", b.to_str().unwrap()]).status.success());
+    assert!(
+        quakesway(&["run", path.to_str().unwrap(), "-q", "--out", a.to_str().unwrap()])
+            .status
+            .success()
+    );
+    assert!(
+        quakesway(&[
+            "run",
+            "scenarios/standing-el-centro.ron",
+            "-q",
+            "--out",
+            b.to_str().unwrap()
+        ])
+        .status
+        .success()
+    );
     let read = |d: &Path| -> Value { serde_json::from_slice(&std::fs::read(d.join("summary.json")).unwrap()).unwrap() };
     let (sa, sb) = (read(&a), read(&b));
     assert_eq!(sa["operators"], sb["operators"]);
-    assert_eq!(sa["ground_motion"]["jma_intensity"], sb["ground_motion"]["jma_intensity"]);
+    assert_eq!(
+        sa["ground_motion"]["jma_intensity"],
+        sb["ground_motion"]["jma_intensity"]
+    );
 }
 
 #[test]
@@ -335,7 +388,14 @@ fn schema_describes_both_documents() {
     let defs = &schema["$defs"];
     let scenario = &defs["Scenario"];
     let layout = &defs["Layout"];
-    for field in ["layout", "operators", "ground_motion", "dt_secs", "walk_threshold_gal", "contact_formulation"] {
+    for field in [
+        "layout",
+        "operators",
+        "ground_motion",
+        "dt_secs",
+        "walk_threshold_gal",
+        "contact_formulation",
+    ] {
         assert!(scenario["properties"].get(field).is_some(), "scenario.{field}");
     }
     for field in ["floor_size_m", "walls", "furniture", "doors"] {
@@ -363,7 +423,9 @@ fn shipped_scenarios_and_layouts_check() {
         }
     }
     assert!(files.len() >= 8, "{files:?}");
-    let args: Vec<&str> = std::iter::once("check").chain(files.iter().map(String::as_str)).collect();
+    let args: Vec<&str> = std::iter::once("check")
+        .chain(files.iter().map(String::as_str))
+        .collect();
     let o = quakesway(&args);
     assert!(o.status.success(), "{}", stderr(&o));
 }

@@ -2,10 +2,11 @@ use std::path::PathBuf;
 use std::sync::Arc;
 
 use anyhow::Context as _;
-use quakesway_sim::runner::{FrameSink, NullSink, Simulation, TeeSink};
+use quakesway_sim::runner::{FrameSink, Simulation};
 use quakesway_sim::scenario::ResolvedScenario;
 
 use crate::output::{RunProgress, TimeseriesSink, text_summary, write_atomically};
+use crate::recording::{FanOutSink, RecordingOptions, RecordingTarget, RerunSink, ViewerUnavailable};
 
 /// Arguments of `quakesway run`.
 #[derive(Debug, clap::Args)]
@@ -24,6 +25,111 @@ pub struct RunArgs {
     /// No progress bar and no text summary.
     #[arg(long, short)]
     pub quiet: bool,
+    /// Save a Rerun recording to FILE (`-` for standard output), written
+    /// atomically when the run ends; open it with `rerun FILE`.
+    #[arg(long, value_name = "FILE", help_heading = "Recording")]
+    pub rrd: Option<PathBuf>,
+    /// Stream the run live to a newly spawned Rerun viewer (`rerun` on PATH).
+    #[arg(long, help_heading = "Recording")]
+    pub spawn: bool,
+    /// Stream the run live to a running Rerun viewer (put it after the scenario, or write
+    /// --connect=URL) [default URL: rerun+http://127.0.0.1:9876/proxy; host:port also works].
+    #[arg(
+        long,
+        value_name = "URL",
+        num_args = 0..=1,
+        default_missing_value = "",
+        help_heading = "Recording"
+    )]
+    pub connect: Option<String>,
+    /// Record every simulation step while any contact is active, not only the output-rate frames.
+    #[arg(
+        long,
+        value_name = "BOOL",
+        default_value_t = true,
+        action = clap::ArgAction::Set,
+        help_heading = "Recording"
+    )]
+    pub every_step_during_contact: bool,
+    /// The absolute view: the room moves with the floor's displacement (from the record by
+    /// baseline-corrected double integration).
+    #[arg(long, help_heading = "Recording")]
+    pub absolute: bool,
+    /// Length of a contact force arrow per kN, m.
+    #[arg(long, value_name = "M", default_value_t = 1.0, help_heading = "Recording")]
+    pub arrow_m_per_kn: f64,
+    /// LZ4-compress the --rrd recording: about 30 % smaller, a little slower.
+    #[arg(long, help_heading = "Recording")]
+    pub compress: bool,
+    /// Recording id, to add this run to an existing recording [default: random].
+    #[arg(long, value_name = "ID", help_heading = "Recording")]
+    pub recording_id: Option<String>,
+}
+
+impl RunArgs {
+    /// The recording targets asked for, in the order file, spawn, connect.
+    fn recording_targets(&self) -> Vec<RecordingTarget> {
+        let mut targets = Vec::new();
+        if let Some(rrd) = &self.rrd {
+            targets.push(if rrd.as_os_str() == "-" {
+                RecordingTarget::Stdout
+            } else {
+                RecordingTarget::File(rrd.clone())
+            });
+        }
+        if self.spawn {
+            targets.push(RecordingTarget::Spawn);
+        }
+        if let Some(url) = &self.connect {
+            targets.push(RecordingTarget::Connect((!url.trim().is_empty()).then(|| url.clone())));
+        }
+        targets
+    }
+
+    fn recording_options(&self, targets: usize) -> anyhow::Result<RecordingOptions> {
+        if !(self.arrow_m_per_kn.is_finite() && self.arrow_m_per_kn > 0.0) {
+            return Err(super::InvalidInput(format!(
+                "--arrow-m-per-kn must be a positive number, got {}",
+                self.arrow_m_per_kn
+            ))
+            .into());
+        }
+        Ok(RecordingOptions {
+            every_step_during_contact: self.every_step_during_contact,
+            absolute_view: self.absolute,
+            force_arrow_m_per_n: self.arrow_m_per_kn * 1e-3,
+            compress: self.compress,
+            // Several targets of one run are one recording.
+            recording_id: self
+                .recording_id
+                .clone()
+                .or_else(|| (targets > 1).then(|| rerun::external::re_log_types::RecordingId::random().to_string())),
+            ..RecordingOptions::default()
+        })
+    }
+}
+
+/// Starts the recordings; a viewer that cannot be reached is a warning, not an error.
+fn start_recordings(args: &RunArgs) -> anyhow::Result<Vec<RerunSink>> {
+    let targets = args.recording_targets();
+    let options = args.recording_options(targets.len())?;
+    let mut sinks = Vec::new();
+    for target in targets {
+        if let RecordingTarget::File(path) = &target
+            && let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty())
+        {
+            std::fs::create_dir_all(dir)
+                .with_context(|| format!("cannot create the directory for the recording {}", dir.display()))?;
+        }
+        match RerunSink::new(target, options.clone()) {
+            Ok(sink) => sinks.push(sink),
+            Err(err) if err.is::<ViewerUnavailable>() => {
+                eprintln!("warning: {err:#}; the run goes on without it");
+            }
+            Err(err) => return Err(err),
+        }
+    }
+    Ok(sinks)
 }
 
 /// `quakesway run`.
@@ -37,23 +143,25 @@ pub fn run(args: &RunArgs) -> anyhow::Result<()> {
         None => PathBuf::from("out").join(args.scenario.file_stem().unwrap_or_default()),
     };
     std::fs::create_dir_all(&out).with_context(|| format!("cannot create the output directory {}", out.display()))?;
+    // With the recording on standard output, the text goes to standard error.
+    let text_to_stderr = args.rrd.as_deref().is_some_and(|p| p.as_os_str() == "-");
     let scenario = Arc::new(scenario);
     let mut sim = Simulation::new(scenario.clone()).context("cannot build the balance controllers")?;
-    let progress = RunProgress::new(scenario.duration_secs, args.quiet);
 
     let mut timeseries = if args.no_timeseries {
         None
     } else {
         Some(TimeseriesSink::create(&out.join("timeseries.csv"))?)
     };
-    let mut null = NullSink;
-    let mut sink = TeeSink {
-        first: match timeseries.as_mut() {
-            Some(t) => t as &mut dyn FrameSink,
-            None => &mut null,
-        },
-        second: &mut NullSink,
-    };
+    let mut recordings = start_recordings(args)?;
+    let progress = RunProgress::new(scenario.duration_secs, args.quiet);
+    let mut sink = FanOutSink::new();
+    if let Some(t) = timeseries.as_mut() {
+        sink.push(t as &mut dyn FrameSink);
+    }
+    for r in &mut recordings {
+        sink.push(r as &mut dyn FrameSink);
+    }
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(args.threads.unwrap_or(0))
         .thread_name(|i| format!("quakesway-step-{i}"))
@@ -65,6 +173,7 @@ pub fn run(args: &RunArgs) -> anyhow::Result<()> {
         progress.update(sim.time_secs());
         true
     });
+    drop(sink);
     progress.finish();
     let wall = progress.elapsed_secs();
 
@@ -73,13 +182,30 @@ pub fn run(args: &RunArgs) -> anyhow::Result<()> {
     if let Some(t) = timeseries {
         t.finish()?;
     }
+    let mut saved = Vec::new();
+    for r in recordings {
+        let target = r.target().clone();
+        match r.finish() {
+            Ok(()) => saved.push(target),
+            Err(err) if err.is::<ViewerUnavailable>() => eprintln!("warning: {err:#}"),
+            Err(err) => return Err(err),
+        }
+    }
     if !args.quiet {
-        print!("{}", text_summary(&summary));
-        println!(
-            "{:.2} s simulated in {wall:.2} s wall time; results in {}",
+        let mut text = text_summary(&summary);
+        text.push_str(&format!(
+            "{:.2} s simulated in {wall:.2} s wall time; results in {}\n",
             summary.duration_secs,
             out.display()
-        );
+        ));
+        for target in saved.iter().filter(|t| matches!(t, RecordingTarget::File(_))) {
+            text.push_str(&format!("recording saved to {target}\n"));
+        }
+        if text_to_stderr {
+            eprint!("{text}");
+        } else {
+            print!("{text}");
+        }
     }
     Ok(())
 }

@@ -1,0 +1,143 @@
+use anyhow::Context as _;
+use quakesway_sim::operator::ParticleKind;
+use rerun::blueprint::{
+    Blueprint, BlueprintActivation, ContainerLike, Horizontal, Spatial3DView, Tabs, TextDocumentView, TextLogView,
+    TimePanel, TimeSeriesView, Vertical,
+};
+use rerun::external::re_log_types::{BlueprintActivationCommand, LogMsg, StoreKind};
+use rerun::external::re_sdk_types::blueprint::archetypes::TimeAxis;
+use rerun::external::re_sdk_types::blueprint::components::TimeRange;
+use rerun::{EntityPath, RecordingStream, RecordingStreamBuilder};
+
+use super::{EntityPaths, TIMELINE};
+
+/// The layout a recording opens with, for operators named `operators`:
+///
+/// - left: the 3D scene (`world`), and below it the event log, the legend
+///   and the run's summary as tabs;
+/// - right, top: the contact force on head, hip and foot of each operator
+///   (one tab per operator, the first open): the first operator's tab is the
+///   paper's Fig. 9 (Case A) and Fig. 11 (Case B);
+/// - right, middle: each operator's angles and CoP displacement;
+/// - right, bottom: the floor acceleration with the walking threshold, and
+///   the floor displacement.
+///
+/// The time panel is on the `sim_time` timeline. (What the Rust blueprint
+/// API cannot say, that every plot shows the whole run, is added by the
+/// recording itself.)
+pub fn default_blueprint(operators: &[String]) -> Blueprint {
+    layout(operators).0
+}
+
+/// Sends the default blueprint to `rec` and makes it active, with every plot
+/// showing the whole run rather than a window around the time cursor: the
+/// time axis of each time series view is a view property, which the Rust
+/// blueprint API of 0.36 does not set, so it is logged into the blueprint
+/// store beside the layout.
+pub(crate) fn send_default_blueprint(rec: &RecordingStream, operators: &[String]) -> anyhow::Result<()> {
+    let (blueprint, plots) = layout(operators);
+    let application_id = rec
+        .store_info()
+        .map(|info| info.application_id().clone())
+        .context("the recording has no application id")?;
+    // The layout's messages, captured rather than sent, to extend them.
+    let (capture, captured) = RecordingStreamBuilder::new(application_id.clone()).memory()?;
+    blueprint.send(
+        &capture,
+        BlueprintActivation {
+            make_active: true,
+            make_default: true,
+        },
+    )?;
+    let mut messages = Vec::new();
+    let mut activation: Option<BlueprintActivationCommand> = None;
+    for msg in captured.take() {
+        match msg {
+            LogMsg::BlueprintActivationCommand(cmd) => activation = Some(cmd),
+            msg if msg.store_id().kind() == StoreKind::Blueprint => messages.push(msg),
+            _ => {}
+        }
+    }
+    let activation = activation.context("the blueprint has no activation command")?;
+    let (axes, axes_captured) = RecordingStreamBuilder::from_store_id(&activation.blueprint_id).memory()?;
+    axes.set_time_sequence("blueprint", 0);
+    for plot in &plots {
+        axes.log(
+            plot.join(&EntityPath::from("TimeAxis")),
+            &TimeAxis::update_fields().with_view_range(TimeRange(rerun::datatypes::TimeRange::EVERYTHING)),
+        )?;
+    }
+    messages.extend(
+        axes_captured
+            .take()
+            .into_iter()
+            .filter(|m| matches!(m, LogMsg::ArrowMsg(..))),
+    );
+    rec.send_blueprint(messages, activation);
+    Ok(())
+}
+
+/// The layout, and the blueprint paths of its time series views.
+fn layout(operators: &[String]) -> (Blueprint, Vec<EntityPath>) {
+    let mut plots = Vec::new();
+    let mut plot = |view: TimeSeriesView| -> ContainerLike {
+        let view = ContainerLike::from(view);
+        if let ContainerLike::View(v) = &view {
+            plots.push(v.blueprint_path());
+        }
+        view
+    };
+    let scene: ContainerLike = Spatial3DView::new("Room").with_origin(EntityPaths::WORLD).into();
+    let notes: ContainerLike = Tabs::new([
+        TextLogView::new("Events").with_origin(EntityPaths::EVENTS).into(),
+        TextDocumentView::new("Legend").with_origin(EntityPaths::LEGEND).into(),
+        TextDocumentView::new("Summary")
+            .with_origin(EntityPaths::SUMMARY)
+            .into(),
+    ])
+    .into();
+    let left: ContainerLike = Vertical::new([scene, notes]).with_row_shares([3.0, 1.0]).into();
+
+    let forces = Tabs::new(operators.iter().map(|name| {
+        ContainerLike::from(
+            Vertical::new(ParticleKind::ALL.map(|k| {
+                plot(
+                    TimeSeriesView::new(format!("{name}: {} contact force, body frame (N)", k.name()))
+                        .with_origin(EntityPaths::contact_force(name, k)),
+                )
+            }))
+            .with_name(format!("{name} contact force")),
+        )
+    }))
+    .with_name("Contact force");
+    let posture = Tabs::new(operators.iter().map(|name| {
+        ContainerLike::from(
+            Horizontal::new([
+                plot(TimeSeriesView::new(format!("{name}: angles (deg)")).with_origin(EntityPaths::angles(name))),
+                plot(
+                    TimeSeriesView::new(format!("{name}: CoP from its reference (m)"))
+                        .with_origin(EntityPaths::cop_displacement(name)),
+                ),
+            ])
+            .with_name(format!("{name} posture")),
+        )
+    }))
+    .with_name("Posture");
+    let floor = Tabs::new([
+        plot(
+            TimeSeriesView::new("Floor acceleration (gal)")
+                .with_origin(EntityPaths::FLOOR_SERIES)
+                .with_contents(["$origin/acceleration", "$origin/walk_threshold"]),
+        ),
+        plot(TimeSeriesView::new("Floor displacement (cm)").with_origin(EntityPaths::FLOOR_DISPLACEMENT)),
+    ])
+    .with_name("Floor motion");
+    let right: ContainerLike = Vertical::new([forces.into(), posture.into(), floor.into()])
+        .with_row_shares([3.0, 1.5, 1.5])
+        .into();
+
+    let blueprint = Blueprint::new(Horizontal::new([left, right]).with_column_shares([1.0, 1.0]))
+        .with_auto_views(false)
+        .with_time_panel(TimePanel::new().with_timeline(TIMELINE));
+    (blueprint, plots)
+}

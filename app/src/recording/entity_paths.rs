@@ -1,0 +1,133 @@
+use quakesway_sim::operator::ParticleKind;
+use rerun::{EntityPath, EntityPathPart};
+
+/// The entity paths of a recording and what each holds. Everything spatial
+/// is under [`Self::WORLD`], in metres, in the floor frame of MODEL.md §1
+/// (x east, y north, z up); every time series is under `series/`, on the
+/// `sim_time` timeline (seconds).
+///
+/// Static (logged once):
+/// - `world`: `ViewCoordinates` right-handed, z up.
+/// - `world/room/floor`: the floor, a thin solid box.
+/// - `world/room/walls`, `world/room/furniture`: solid boxes labelled with
+///   their names (walls split at doors).
+/// - `world/room/operators/<name>/route`: the route from the start through
+///   the waypoints to the goal; `…/goal`: the goal, labelled.
+/// - `world/rest_outline`: the floor's outline where it stands at rest (the
+///   absolute view only).
+/// - `legend`: a text document with the colours and the force arrow scale.
+///
+/// Per frame (the output rate, and every step while a contact is active;
+/// the extra steps hold the operators in contact):
+/// - `world/room/operators/<name>/body`, three archetypes on one entity:
+///   head, hip and foot spheres of their particle radii (`Ellipsoids3D`);
+///   the trunk and legs, a line strip head → hip → foot labelled with the
+///   name (`LineStrips3D`); and, at the output rate, the centre of pressure
+///   on the floor (`Points3D`). Spheres and links are coloured by state:
+///   standing, walking, falling, down (the colour is logged when the state
+///   changes).
+/// - `world/room/contacts`: one arrow per active contact at its contact
+///   point, the force on the first particle, scaled and coloured by pair
+///   kind (logged while contacts are active, then once empty).
+/// - `world/room`: the floor's displacement as a translation (the absolute
+///   view only).
+/// - `series/<name>/contact_force/{head,hip,foot}`: body-body and
+///   body-obstacle contact force in the body frame: forward-backward,
+///   left-right, vertical, N; sparse: a zero at the first frame, then every
+///   frame where the force is not zero, with the zero frames just before and
+///   after each contact (a line plot is the same as of every frame).
+/// - `series/<name>/floor_impact/{head,hip}`: the same for floor impacts after
+///   a fall (logged while the particle touches the floor, with a zero before
+///   and after).
+/// - `series/<name>/angles`: θ1 and θ2 forward-backward, θ1 and θ2
+///   left-right, degrees (at the output rate: smooth on that scale).
+/// - `series/<name>/cop`: CoP displacement from its reference in the body
+///   frame: forward-backward, left-right, m (at the output rate).
+///
+/// Whole-run series (sent in columns at the start):
+/// - `series/floor/acceleration`: floor acceleration x, y, z and the
+///   triaxial composite, gal, at the record's samples.
+/// - `series/floor/walk_threshold`: the walking threshold, gal.
+/// - `series/floor/displacement`: the floor's displacement x, y, z, cm.
+///
+/// Events: `events`, a text log (walking start, contact start and end with
+/// both parties, falls, landings, goals reached); at the end `summary`, the
+/// run's text summary.
+#[derive(Clone, Debug)]
+pub struct EntityPaths;
+
+impl EntityPaths {
+    /// The 3D space.
+    pub const WORLD: &'static str = "world";
+    /// The room: everything in the floor frame.
+    pub const ROOM: &'static str = "world/room";
+    /// The floor.
+    pub const FLOOR: &'static str = "world/room/floor";
+    /// Wall pieces.
+    pub const WALLS: &'static str = "world/room/walls";
+    /// Furniture.
+    pub const FURNITURE: &'static str = "world/room/furniture";
+    /// Active contacts.
+    pub const CONTACTS: &'static str = "world/room/contacts";
+    /// The floor's outline at rest (absolute view).
+    pub const REST_OUTLINE: &'static str = "world/rest_outline";
+    /// Floor acceleration.
+    pub const FLOOR_ACCELERATION: &'static str = "series/floor/acceleration";
+    /// The walking threshold.
+    pub const WALK_THRESHOLD: &'static str = "series/floor/walk_threshold";
+    /// Floor displacement.
+    pub const FLOOR_DISPLACEMENT: &'static str = "series/floor/displacement";
+    /// Floor series.
+    pub const FLOOR_SERIES: &'static str = "series/floor";
+    /// The event log.
+    pub const EVENTS: &'static str = "events";
+    /// The legend.
+    pub const LEGEND: &'static str = "legend";
+    /// The run's summary.
+    pub const SUMMARY: &'static str = "summary";
+
+    /// `world/room/operators/<operator>/<leaf>`: `body`, `route` or `goal`.
+    pub fn operator(operator: &str, leaf: &str) -> EntityPath {
+        Self::join(&["world", "room", "operators"], operator, &[leaf])
+    }
+
+    /// `series/<operator>`.
+    pub fn operator_series(operator: &str) -> EntityPath {
+        Self::join(&["series"], operator, &[])
+    }
+
+    /// `series/<operator>/contact_force`.
+    pub fn contact_forces(operator: &str) -> EntityPath {
+        Self::join(&["series"], operator, &["contact_force"])
+    }
+
+    /// `series/<operator>/contact_force/<particle>`.
+    pub fn contact_force(operator: &str, particle: ParticleKind) -> EntityPath {
+        Self::join(&["series"], operator, &["contact_force", particle.name()])
+    }
+
+    /// `series/<operator>/floor_impact/<particle>`.
+    pub fn floor_impact(operator: &str, particle: ParticleKind) -> EntityPath {
+        Self::join(&["series"], operator, &["floor_impact", particle.name()])
+    }
+
+    /// `series/<operator>/angles`.
+    pub fn angles(operator: &str) -> EntityPath {
+        Self::join(&["series"], operator, &["angles"])
+    }
+
+    /// `series/<operator>/cop`.
+    pub fn cop_displacement(operator: &str) -> EntityPath {
+        Self::join(&["series"], operator, &["cop"])
+    }
+
+    fn join(before: &[&str], name: &str, after: &[&str]) -> EntityPath {
+        let parts: Vec<EntityPathPart> = before
+            .iter()
+            .map(|p| EntityPathPart::from(*p))
+            .chain(std::iter::once(EntityPathPart::new(name)))
+            .chain(after.iter().map(|p| EntityPathPart::from(*p)))
+            .collect();
+        EntityPath::new(parts)
+    }
+}

@@ -1,0 +1,81 @@
+use quakesway_sim::contact::PairKind;
+use quakesway_sim::obstacle::ObstacleKind;
+use quakesway_sim::operator::OperatorMode;
+use quakesway_sim::scenario::FurnitureKind;
+
+/// The colours of a recording, as `0xRRGGBBAA`; the legend names them.
+pub(crate) struct Palette;
+
+impl Palette {
+    /// An operator's body by what it is doing.
+    pub(crate) fn mode(mode: OperatorMode) -> u32 {
+        match mode {
+            OperatorMode::Standing => 0x2c_a0_2c_ff,
+            OperatorMode::Walking => 0x1f_77_b4_ff,
+            OperatorMode::Falling => 0xff_7f_0e_ff,
+            OperatorMode::Down => 0xd6_27_28_ff,
+        }
+    }
+
+    /// A contact arrow by pair kind.
+    pub(crate) fn contact(kind: PairKind) -> u32 {
+        match kind {
+            PairKind::BodyBody => 0xe3_1a_9c_ff,
+            PairKind::BodyObstacle => 0x17_be_cf_ff,
+            PairKind::BodyFloor => 0x8c_56_4b_ff,
+        }
+    }
+
+    /// Walls and furniture, half transparent so that the bodies stay visible.
+    pub(crate) fn obstacle(kind: ObstacleKind) -> u32 {
+        match kind {
+            ObstacleKind::Wall => 0x9a_9a_9a_80,
+            ObstacleKind::Furniture(f) => match f {
+                FurnitureKind::Console => 0x4a_6f_a5_c0,
+                FurnitureKind::Desk => 0xa0_7a_50_c0,
+                FurnitureKind::Cabinet => 0x5a_5a_5a_c0,
+                FurnitureKind::WallPanel => 0x20_20_20_c0,
+                FurnitureKind::Table => 0xc8_a8_78_c0,
+                FurnitureKind::Other => 0x80_80_60_c0,
+            },
+        }
+    }
+
+    /// The floor.
+    pub(crate) const FLOOR: u32 = 0xe8_e4_da_ff;
+
+    /// The floor's outline at rest, in the absolute view.
+    pub(crate) const REST_OUTLINE: u32 = 0x60_60_60_ff;
+
+    /// An operator's route, goal and CoP, by index in the scenario.
+    pub(crate) fn operator(index: usize) -> u32 {
+        const CYCLE: [u32; 8] = [
+            0x1f_77_b4_ff,
+            0xd6_27_28_ff,
+            0x2c_a0_2c_ff,
+            0x94_67_bd_ff,
+            0xff_7f_0e_ff,
+            0x8c_56_4b_ff,
+            0x17_be_cf_ff,
+            0xbc_bd_22_ff,
+        ];
+        CYCLE[index % CYCLE.len()]
+    }
+
+    /// Forward-backward, left-right and vertical series.
+    pub(crate) const AXES3: [u32; 3] = [0xd6_27_28_ff, 0x2c_a0_2c_ff, 0x1f_77_b4_ff];
+
+    /// Floor acceleration x, y, z and the composite.
+    pub(crate) const FLOOR_SERIES: [u32; 4] = [0xd6_27_28_ff, 0x2c_a0_2c_ff, 0x1f_77_b4_ff, 0xd0_d0_d0_ff];
+
+    /// Legs and trunk in each plane.
+    pub(crate) const ANGLES: [u32; 4] = [0xd6_27_28_ff, 0xff_7f_0e_ff, 0x1f_77_b4_ff, 0x17_be_cf_ff];
+
+    /// The walking threshold line.
+    pub(crate) const THRESHOLD: u32 = 0xff_d7_00_ff;
+}
+
+/// `0xRRGGBBAA` as a Rerun colour.
+pub(crate) fn color(rgba: u32) -> rerun::Color {
+    rerun::Color::from_u32(rgba)
+}

@@ -1,0 +1,47 @@
+/// How a run is recorded.
+#[derive(Clone, Debug, PartialEq)]
+pub struct RecordingOptions {
+    /// Log every simulation step while any contact is active, not only the
+    /// output-rate frames, so that a collision can be stepped through at full
+    /// resolution. Default: true.
+    pub every_step_during_contact: bool,
+    /// The absolute view: the room and everything in it move with the floor's
+    /// displacement (baseline-corrected double integration of the record)
+    /// instead of standing still in the floor frame. Default: false.
+    pub absolute_view: bool,
+    /// Length of a contact force arrow per newton, m/N. Default: 1 mm/N (1 m
+    /// per kN); the legend in the recording states it.
+    pub force_arrow_m_per_n: f64,
+    /// The Rerun application id: recordings of one application share
+    /// blueprints in the viewer. Default: `quakesway`.
+    pub application_id: String,
+    /// The recording id; recordings sent with the same id (say, to a file and
+    /// to a viewer) are one recording. Default: `None`, a random id.
+    pub recording_id: Option<String>,
+    /// The recording's display name. Default: `None`, the scenario's name.
+    pub recording_name: Option<String>,
+    /// Send the default blueprint ([`super::default_blueprint`]) and make it
+    /// active. Default: true.
+    pub blueprint: bool,
+    /// LZ4-compress a file or standard-output recording: about 30 % smaller,
+    /// for about a fifth more recording CPU (see BENCHMARKS.md). Default:
+    /// false, so that recording slows the run as little as possible;
+    /// `rerun rrd optimize FILE -o SMALLER` compresses a file afterwards. A
+    /// live viewer's stream is always compressed by the SDK.
+    pub compress: bool,
+}
+
+impl Default for RecordingOptions {
+    fn default() -> Self {
+        Self {
+            every_step_during_contact: true,
+            absolute_view: false,
+            force_arrow_m_per_n: 1e-3,
+            application_id: "quakesway".to_owned(),
+            recording_id: None,
+            recording_name: None,
+            blueprint: true,
+            compress: false,
+        }
+    }
+}

@@ -1,0 +1,398 @@
+use std::sync::mpsc::{Receiver, SyncSender};
+
+use anyhow::Context as _;
+use glam::{DVec2, DVec3};
+use quakesway_sim::contact::ActiveContact;
+use quakesway_sim::ground_motion::GroundDisplacement;
+use quakesway_sim::runner::{Event, EventKind, OperatorFrame, Summary};
+use rerun::{
+    Arrows3D, Ellipsoids3D, EntityPath, LineStrips3D, Points3D, RecordingStream, Scalars, SerializedComponentColumn,
+    TextDocument, TextLog, TextLogLevel, TimeColumn, Transform3D,
+};
+
+use super::arrow_columns::ArrowColumns;
+use super::blueprint::send_default_blueprint;
+use super::frame_block::FrameBlock;
+use super::operator_track::OperatorTrack;
+use super::palette::{Palette, color};
+use super::static_scene::{StaticScene, f32x3};
+use super::worker_message::WorkerMessage;
+use super::{EntityPaths, RecordingOptions, TIMELINE};
+use crate::output::text_summary;
+
+/// The recording thread: turns frame blocks into columns for the Rerun SDK.
+///
+/// What changes rarely is logged only when it changes (the viewer shows the
+/// latest value at any time): an operator's colour, the contact arrows
+/// (while contacts are active, then once empty), floor impacts (while the
+/// particle touches the floor, with a zero before and after), and so are
+/// the contact force series (where not zero, with a zero before and after),
+/// so that a plot is the same as with every row.
+pub(crate) struct RecordingWorker {
+    rec: RecordingStream,
+    options: RecordingOptions,
+    operators: Vec<OperatorTrack>,
+    displacement: Option<GroundDisplacement>,
+    contacts_shown: bool,
+    frames: u64,
+}
+
+/// One operator's rows in a block: frame index and state.
+type Rows<'a> = Vec<(usize, &'a OperatorFrame)>;
+
+impl RecordingWorker {
+    /// A worker logging to `rec`.
+    pub fn new(rec: RecordingStream, options: RecordingOptions) -> Self {
+        Self {
+            rec,
+            options,
+            operators: Vec::new(),
+            displacement: None,
+            contacts_shown: false,
+            frames: 0,
+        }
+    }
+
+    /// Logs every message until the channel closes, handing emptied blocks
+    /// back on `recycle`; then closes the recording stream (which hands every
+    /// message to its sink). Returns the number of frames logged.
+    pub fn run(mut self, rx: Receiver<WorkerMessage>, recycle: SyncSender<FrameBlock>) -> anyhow::Result<u64> {
+        while let Ok(msg) = rx.recv() {
+            match msg {
+                WorkerMessage::Begin(scene) => self.begin(&scene)?,
+                WorkerMessage::Block(mut block) => {
+                    self.block(&block)?;
+                    block.clear();
+                    // A full return queue just lets the block go.
+                    let _ = recycle.try_send(block);
+                }
+                WorkerMessage::End(summary) => self.end(&summary)?,
+            }
+        }
+        let frames = self.frames;
+        drop(self.rec);
+        Ok(frames)
+    }
+
+    fn begin(&mut self, scene: &StaticScene) -> anyhow::Result<()> {
+        let names = scene.operator_names();
+        self.rec.send_recording_name(
+            self.options
+                .recording_name
+                .clone()
+                .unwrap_or_else(|| scene.name.clone()),
+        )?;
+        if self.options.blueprint {
+            send_default_blueprint(&self.rec, &names).context("cannot send the blueprint")?;
+        }
+        let displacement = GroundDisplacement::of(&scene.ground_motion);
+        scene
+            .log(&self.rec, &self.options, &displacement)
+            .context("cannot log the room")?;
+        self.displacement = self.options.absolute_view.then_some(displacement);
+        self.operators = names.iter().map(|n| OperatorTrack::new(n)).collect();
+        Ok(())
+    }
+
+    fn end(&mut self, summary: &Summary) -> anyhow::Result<()> {
+        self.rec
+            .log_static(EntityPaths::SUMMARY, &TextDocument::new(text_summary(summary)))?;
+        Ok(())
+    }
+
+    fn block(&mut self, block: &FrameBlock) -> anyhow::Result<()> {
+        if !block.events.is_empty() {
+            self.events(&block.events)?;
+        }
+        let n = block.len();
+        if n == 0 || self.operators.len() != block.operator_count {
+            return Ok(());
+        }
+        let mut rows: Vec<Rows<'_>> = vec![Vec::new(); self.operators.len()];
+        for f in 0..n {
+            for (i, o) in block.entries_of(f) {
+                rows[*i].push((f, o));
+            }
+        }
+        for (op, rows) in rows.iter().enumerate() {
+            if !rows.is_empty() {
+                self.operator(block, op, rows)
+                    .with_context(|| format!("cannot log operator {op}"))?;
+            }
+        }
+        self.contacts(block)?;
+        if let Some(d) = &self.displacement {
+            let translations = block.times_secs.iter().map(|&t| f32x3(d.at(t).to_array()));
+            self.rec.send_columns(
+                EntityPaths::ROOM,
+                [time_column(block.times_secs.iter().copied())],
+                Transform3D::update_fields()
+                    .with_many_translation(translations)
+                    .columns_of_unit_batches()?,
+            )?;
+        }
+        self.frames += n as u64;
+        // Wait until the SDK's threads have encoded the block, so that the
+        // recording keeps to one core and leaves the other to the
+        // simulation. A failure here is the sink's, which reports it itself
+        // at the end (a file that cannot be written, a viewer that is gone).
+        let _ = self.rec.flush_blocking();
+        Ok(())
+    }
+
+    fn operator(&mut self, block: &FrameBlock, op: usize, rows: &Rows<'_>) -> anyhow::Result<()> {
+        let times = time_column(rows.iter().map(|(f, _)| block.times_secs[*f]));
+        let state = &mut self.operators[op];
+        let rec = &self.rec;
+        let frames = || rows.iter().map(|(_, o)| *o);
+
+        // Head, hip, foot: the spheres' centres, and (the same points) the
+        // line strip of the trunk and legs.
+        let points: Vec<f32> = frames()
+            .flat_map(|o| o.particle_m.map(|p| f32x3(p.to_array())))
+            .flatten()
+            .collect();
+        let columns = [
+            ArrowColumns::vec3(points.clone(), 3, Ellipsoids3D::descriptor_centers())?,
+            ArrowColumns::strips(points, 3, LineStrips3D::descriptor_strips())?,
+        ];
+        rec.send_columns(state.body.clone(), [times], columns)?;
+
+        // Contact forces, sparse: a zero row at the operator's first frame,
+        // every row where the force is not zero, and the zero rows just
+        // before and after each contact. A line plot of that is the plot of
+        // every row; the peaks are all there.
+        for k in 0..3 {
+            let mut at = Vec::new();
+            let mut values = Vec::new();
+            let mut shown = state.force_shown[k];
+            let mut unlogged = state.force_unlogged_secs[k];
+            for (f, o) in rows {
+                let t = block.times_secs[*f];
+                let force = o.contact_force_body_n[k];
+                let nonzero = force != DVec3::ZERO;
+                let first = !state.force_started[k];
+                if nonzero
+                    && !shown
+                    && let Some(before) = unlogged
+                {
+                    at.push(before);
+                    values.extend([0.0; 3]);
+                }
+                if nonzero || shown || first {
+                    at.push(t);
+                    values.extend(force.to_array());
+                    state.force_started[k] = true;
+                    unlogged = None;
+                } else {
+                    unlogged = Some(t);
+                }
+                shown = nonzero;
+            }
+            state.force_shown[k] = shown;
+            state.force_unlogged_secs[k] = unlogged;
+            if !at.is_empty() {
+                rec.send_columns(
+                    state.contact_force[k].clone(),
+                    [time_column(at)],
+                    [ArrowColumns::scalars(values, 3)?],
+                )?;
+            }
+        }
+        // The CoP and the posture series at the output rate: they move
+        // smoothly on that scale and gain nothing from the extra frames of a
+        // contact (the spheres and links, and the contact forces, have every
+        // step; the CoP is also the foot sphere's centre).
+        let sampled: Vec<(f64, &OperatorFrame)> = rows
+            .iter()
+            .filter(|(f, _)| block.on_output_rate[*f])
+            .map(|(f, o)| (block.times_secs[*f], *o))
+            .collect();
+        if !sampled.is_empty() {
+            let sampled_times = time_column(sampled.iter().map(|(t, _)| *t));
+            let cops = sampled.iter().map(|(_, o)| [o.cop_m.x as f32, o.cop_m.y as f32, 0.0]);
+            rec.send_columns(
+                state.body.clone(),
+                [sampled_times.clone()],
+                Points3D::update_fields()
+                    .with_positions(cops)
+                    .columns_of_unit_batches()?,
+            )?;
+            let angles: Vec<f64> = sampled
+                .iter()
+                .flat_map(|(_, o)| {
+                    [
+                        o.sagittal.theta1_rad,
+                        o.sagittal.theta2_rad,
+                        o.frontal.theta1_rad,
+                        o.frontal.theta2_rad,
+                    ]
+                    .map(f64::to_degrees)
+                })
+                .collect();
+            rec.send_columns(
+                state.angles.clone(),
+                [sampled_times.clone()],
+                [ArrowColumns::scalars(angles, 4)?],
+            )?;
+            let cop: Vec<f64> = sampled.iter().flat_map(|(_, o)| cop_displacement_body(o)).collect();
+            rec.send_columns(
+                state.cop_displacement.clone(),
+                [sampled_times],
+                [ArrowColumns::scalars(cop, 2)?],
+            )?;
+        }
+
+        self.mode_colours(block, op, rows)?;
+        self.floor_impacts(block, op, rows)?;
+        self.operators[op].last_row_secs = rows.last().map(|(f, _)| block.times_secs[*f]);
+        Ok(())
+    }
+
+    /// The colour of the body, logged when the state changes.
+    fn mode_colours(&mut self, block: &FrameBlock, op: usize, rows: &Rows<'_>) -> anyhow::Result<()> {
+        let state = &mut self.operators[op];
+        let mut at = Vec::new();
+        let mut colours = Vec::new();
+        for (f, o) in rows {
+            if state.mode != Some(o.mode) {
+                state.mode = Some(o.mode);
+                at.push(block.times_secs[*f]);
+                colours.push(color(Palette::mode(o.mode)));
+            }
+        }
+        if at.is_empty() {
+            return Ok(());
+        }
+        let columns: Vec<SerializedComponentColumn> = Ellipsoids3D::update_fields()
+            .with_colors(colours.clone())
+            .columns_of_unit_batches()?
+            .chain(
+                LineStrips3D::update_fields()
+                    .with_colors(colours)
+                    .columns_of_unit_batches()?,
+            )
+            .collect();
+        self.rec.send_columns(state.body.clone(), [time_column(at)], columns)?;
+        Ok(())
+    }
+
+    /// Floor impact forces of head and hip: while the particle touches the
+    /// floor, with a zero row just before and just after.
+    fn floor_impacts(&mut self, block: &FrameBlock, op: usize, rows: &Rows<'_>) -> anyhow::Result<()> {
+        let state = &mut self.operators[op];
+        for k in 0..2 {
+            let mut at = Vec::new();
+            let mut values = Vec::new();
+            let mut shown = state.floor_impact_shown[k];
+            let mut before = state.last_row_secs;
+            for (f, o) in rows {
+                let force = o.floor_force_body_n[k];
+                let touching = force != DVec3::ZERO;
+                let t = block.times_secs[*f];
+                if touching
+                    && !shown
+                    && let Some(before) = before
+                {
+                    at.push(before);
+                    values.extend([0.0; 3]);
+                }
+                if touching {
+                    at.push(t);
+                    values.extend(force.to_array());
+                } else if shown {
+                    at.push(t);
+                    values.extend([0.0; 3]);
+                }
+                shown = touching;
+                before = Some(t);
+            }
+            state.floor_impact_shown[k] = shown;
+            if at.is_empty() {
+                continue;
+            }
+            let m = at.len();
+            self.rec.send_columns(
+                state.floor_impact[k].clone(),
+                [time_column(at)],
+                Scalars::new(values).columns(std::iter::repeat_n(3, m))?,
+            )?;
+        }
+        Ok(())
+    }
+
+    /// Contact arrows: every frame with contacts, and one empty frame after.
+    fn contacts(&mut self, block: &FrameBlock) -> anyhow::Result<()> {
+        let scale = self.options.force_arrow_m_per_n;
+        let mut at = Vec::new();
+        let mut lengths = Vec::new();
+        let mut origins = Vec::new();
+        let mut vectors = Vec::new();
+        let mut colours = Vec::new();
+        for f in 0..block.len() {
+            let contacts = block.contacts_of(f);
+            if contacts.is_empty() && !self.contacts_shown {
+                continue;
+            }
+            at.push(block.times_secs[f]);
+            lengths.push(contacts.len());
+            for c in contacts {
+                origins.push(f32x3(c.point_m.to_array()));
+                vectors.push(f32x3((c.force_n * scale).to_array()));
+                colours.push(contact_colour(c));
+            }
+            self.contacts_shown = !contacts.is_empty();
+        }
+        if at.is_empty() {
+            return Ok(());
+        }
+        self.rec.send_columns(
+            EntityPaths::CONTACTS,
+            [time_column(at)],
+            Arrows3D::update_fields()
+                .with_origins(origins)
+                .with_vectors(vectors)
+                .with_colors(colours)
+                .columns(lengths)?,
+        )?;
+        Ok(())
+    }
+
+    fn events(&mut self, events: &[Event]) -> anyhow::Result<()> {
+        let texts = events.iter().map(|e| e.to_string().trim_start().to_owned());
+        let levels = events.iter().map(|e| TextLogLevel::from(event_level(&e.kind)));
+        self.rec.send_columns(
+            EntityPath::from(EntityPaths::EVENTS),
+            [time_column(events.iter().map(|e| e.secs))],
+            TextLog::update_fields()
+                .with_many_text(texts)
+                .with_many_level(levels)
+                .columns_of_unit_batches()?,
+        )?;
+        Ok(())
+    }
+}
+
+/// A `sim_time` column, s.
+fn time_column(secs: impl IntoIterator<Item = f64>) -> TimeColumn {
+    TimeColumn::new_duration_secs(TIMELINE, secs)
+}
+
+/// CoP minus its reference, in the body frame (forward-backward, left-right), m.
+fn cop_displacement_body(o: &OperatorFrame) -> [f64; 2] {
+    let e = o.cop_m - o.cop_reference_m;
+    let forward = DVec2::from_angle(o.heading_rad);
+    [e.dot(forward), e.dot(forward.perp())]
+}
+
+fn contact_colour(c: &ActiveContact) -> rerun::Color {
+    color(Palette::contact(c.key.pair_kind()))
+}
+
+fn event_level(kind: &EventKind) -> &'static str {
+    match kind {
+        EventKind::WalkingStarted | EventKind::ReachedGoal => TextLogLevel::INFO,
+        EventKind::ContactStarted { .. } | EventKind::ContactEnded { .. } => TextLogLevel::WARN,
+        EventKind::Fell { .. } | EventKind::Down { .. } => TextLogLevel::ERROR,
+    }
+}

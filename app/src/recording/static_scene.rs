@@ -1,0 +1,320 @@
+use anyhow::Context as _;
+use glam::{DVec2, DVec3};
+use quakesway_sim::ground_motion::{GroundDisplacement, GroundMotion};
+use quakesway_sim::obstacle::{ObstacleBox, ObstacleKind};
+use quakesway_sim::operator::ParticleKind;
+use quakesway_sim::scenario::{ResolvedOperator, ResolvedScenario};
+use rerun::{
+    Arrows3D, Boxes3D, Ellipsoids3D, FillMode, LineStrips3D, Points3D, Quaternion, RecordingStream, Scalars,
+    SeriesLines, TextDocument, TimeColumn, ViewCoordinates,
+};
+
+use super::palette::{Palette, color};
+use super::{EntityPaths, RecordingOptions, TIMELINE};
+
+/// Everything about a run that does not change, as the recording needs it:
+/// the room, the operators' bodies and routes, the floor's motion. Taken
+/// from the scenario on the simulation thread, logged by the worker.
+#[derive(Clone, Debug)]
+pub(crate) struct StaticScene {
+    /// Scenario name.
+    pub name: String,
+    /// Floor extent, m.
+    pub floor_size_m: [f64; 2],
+    /// Walls (split at doors) and furniture.
+    pub boxes: Vec<ObstacleBox>,
+    /// The operators, in scenario order.
+    pub operators: Vec<ResolvedOperator>,
+    /// The floor's acceleration as the run uses it.
+    pub ground_motion: GroundMotion,
+    /// Walking threshold, gal.
+    pub walk_threshold_gal: f64,
+    /// Simulated time, s.
+    pub duration_secs: f64,
+}
+
+/// Line radius of the legs and trunk, m.
+const LINK_RADIUS_M: f32 = 0.03;
+/// Radius of the CoP marker, m.
+const COP_RADIUS_M: f32 = 0.04;
+/// Shaft radius of a contact arrow, m.
+const ARROW_RADIUS_M: f32 = 0.012;
+/// Floor slab thickness, m (below z = 0).
+const FLOOR_THICKNESS_M: f64 = 0.02;
+
+impl StaticScene {
+    /// The static parts of `scenario`.
+    pub fn of(scenario: &ResolvedScenario) -> Self {
+        Self {
+            name: scenario.name.clone(),
+            floor_size_m: scenario.layout.floor_size_m,
+            boxes: scenario.obstacles.boxes().to_vec(),
+            operators: scenario.operators.clone(),
+            ground_motion: scenario.ground_motion.clone(),
+            walk_threshold_gal: scenario.scenario.walk_threshold_gal,
+            duration_secs: scenario.duration_secs,
+        }
+    }
+
+    /// The operators' names.
+    pub fn operator_names(&self) -> Vec<String> {
+        self.operators.iter().map(|o| o.name.clone()).collect()
+    }
+
+    /// Logs the room, the operators' static parts, the series styles, the
+    /// whole-run floor series and the legend.
+    pub fn log(
+        &self,
+        rec: &RecordingStream,
+        options: &RecordingOptions,
+        displacement: &GroundDisplacement,
+    ) -> anyhow::Result<()> {
+        self.log_room(rec, options)?;
+        for (i, op) in self.operators.iter().enumerate() {
+            self.log_operator(rec, i, op)?;
+        }
+        rec.log_static(
+            EntityPaths::CONTACTS,
+            &Arrows3D::update_fields().with_radii([ARROW_RADIUS_M]),
+        )?;
+        self.log_floor_series(rec, displacement)?;
+        rec.log_static(EntityPaths::LEGEND, &TextDocument::from_markdown(self.legend(options)))?;
+        Ok(())
+    }
+
+    fn log_room(&self, rec: &RecordingStream, options: &RecordingOptions) -> anyhow::Result<()> {
+        rec.log_static(EntityPaths::WORLD, &ViewCoordinates::RIGHT_HAND_Z_UP())?;
+        let [fx, fy] = self.floor_size_m;
+        let half = [0.5 * fx, 0.5 * fy, 0.5 * FLOOR_THICKNESS_M];
+        rec.log_static(
+            EntityPaths::FLOOR,
+            &Boxes3D::from_centers_and_half_sizes([f32x3([half[0], half[1], -half[2]])], [f32x3(half)])
+                .with_fill_mode(FillMode::Solid)
+                .with_colors([color(Palette::FLOOR)])
+                .with_labels([format!("floor {fx} × {fy} m")]),
+        )?;
+        let walls: Vec<&ObstacleBox> = self.boxes.iter().filter(|b| b.kind == ObstacleKind::Wall).collect();
+        let furniture: Vec<&ObstacleBox> = self.boxes.iter().filter(|b| b.kind != ObstacleKind::Wall).collect();
+        for (path, boxes) in [(EntityPaths::WALLS, walls), (EntityPaths::FURNITURE, furniture)] {
+            if boxes.is_empty() {
+                continue;
+            }
+            rec.log_static(
+                path,
+                &Boxes3D::from_centers_and_half_sizes(
+                    boxes.iter().map(|b| f32x3(b.centre_m.to_array())),
+                    boxes.iter().map(|b| f32x3(b.half_extents_m.to_array())),
+                )
+                .with_quaternions(boxes.iter().map(|b| yaw_quaternion(b.yaw_rad)))
+                .with_fill_mode(FillMode::Solid)
+                .with_colors(boxes.iter().map(|b| color(Palette::obstacle(b.kind))))
+                .with_labels(boxes.iter().map(|b| b.name.clone())),
+            )?;
+        }
+        if options.absolute_view {
+            let corners = [[0.0, 0.0], [fx, 0.0], [fx, fy], [0.0, fy], [0.0, 0.0]];
+            rec.log_static(
+                EntityPaths::REST_OUTLINE,
+                &LineStrips3D::new([corners.map(|[x, y]| f32x3([x, y, 0.0]))])
+                    .with_colors([color(Palette::REST_OUTLINE)])
+                    .with_radii([0.01])
+                    .with_labels(["floor at rest"]),
+            )?;
+        }
+        Ok(())
+    }
+
+    fn log_operator(&self, rec: &RecordingStream, index: usize, op: &ResolvedOperator) -> anyhow::Result<()> {
+        let name = &op.name;
+        let own = color(Palette::operator(index));
+        let route: Vec<[f32; 3]> = std::iter::once(op.start_m)
+            .chain(op.route_m.iter().copied())
+            .map(|p| on_floor(p, 0.005))
+            .collect();
+        if route.len() > 1 {
+            rec.log_static(
+                EntityPaths::operator(name, "route"),
+                &LineStrips3D::new([route]).with_colors([own]).with_radii([0.01]),
+            )?;
+        }
+        if let Some(goal) = op.route_m.last() {
+            rec.log_static(
+                EntityPaths::operator(name, "goal"),
+                &Points3D::new([on_floor(*goal, 0.01)])
+                    .with_colors([own])
+                    .with_radii([0.06])
+                    .with_labels([format!("{name}'s goal")]),
+            )?;
+        }
+        let radii = ParticleKind::ALL.map(|k| {
+            let r = op.body.particle_radius_m(k) as f32;
+            [r, r, r]
+        });
+        let body = EntityPaths::operator(name, "body");
+        rec.log_static(
+            body.clone(),
+            &Ellipsoids3D::update_fields()
+                .with_half_sizes(radii)
+                .with_fill_mode(FillMode::Solid),
+        )?;
+        rec.log_static(
+            body.clone(),
+            &LineStrips3D::update_fields()
+                .with_radii([LINK_RADIUS_M])
+                .with_labels([name.clone()]),
+        )?;
+        rec.log_static(
+            body,
+            &Points3D::update_fields().with_radii([COP_RADIUS_M]).with_colors([own]),
+        )?;
+        let body_axes = ["forward-backward", "left-right", "vertical"];
+        for k in ParticleKind::ALL {
+            let names = body_axes.map(|a| format!("{} {a} (N)", k.name()));
+            rec.log_static(
+                EntityPaths::contact_force(name, k),
+                &SeriesLines::new()
+                    .with_names(names.clone())
+                    .with_colors(Palette::AXES3.map(color)),
+            )?;
+            if k != ParticleKind::Foot {
+                rec.log_static(
+                    EntityPaths::floor_impact(name, k),
+                    &SeriesLines::new()
+                        .with_names(body_axes.map(|a| format!("{} floor impact {a} (N)", k.name())))
+                        .with_colors(Palette::AXES3.map(color)),
+                )?;
+            }
+        }
+        rec.log_static(
+            EntityPaths::angles(name),
+            &SeriesLines::new()
+                .with_names([
+                    "θ1 legs, forward-backward (deg)",
+                    "θ2 trunk, forward-backward (deg)",
+                    "θ1 legs, left-right (deg)",
+                    "θ2 trunk, left-right (deg)",
+                ])
+                .with_colors(Palette::ANGLES.map(color)),
+        )?;
+        rec.log_static(
+            EntityPaths::cop_displacement(name),
+            &SeriesLines::new()
+                .with_names([
+                    "CoP from its reference, forward-backward (m)",
+                    "CoP from its reference, left-right (m)",
+                ])
+                .with_colors([Palette::AXES3[0], Palette::AXES3[1]].map(color)),
+        )?;
+        Ok(())
+    }
+
+    fn log_floor_series(&self, rec: &RecordingStream, displacement: &GroundDisplacement) -> anyhow::Result<()> {
+        let motion = &self.ground_motion;
+        let dt = motion.dt_secs;
+        let end = self.duration_secs + 1e-9;
+        let n = (0..motion.len_samples()).take_while(|&i| i as f64 * dt <= end).count();
+        rec.log_static(
+            EntityPaths::FLOOR_ACCELERATION,
+            &SeriesLines::new()
+                .with_names(["x (gal)", "y (gal)", "z (gal)", "triaxial composite (gal)"])
+                .with_colors(Palette::FLOOR_SERIES.map(color)),
+        )?;
+        if n > 0 {
+            let times = TimeColumn::new_duration_secs(TIMELINE, (0..n).map(|i| i as f64 * dt));
+            let values: Vec<f64> = (0..n)
+                .flat_map(|i| {
+                    let a = DVec3::from(
+                        motion
+                            .components_m_s2
+                            .each_ref()
+                            .map(|c| c.get(i).copied().unwrap_or(0.0)),
+                    );
+                    [a.x, a.y, a.z, a.length()].map(|v| v * 100.0)
+                })
+                .collect();
+            rec.send_columns(
+                EntityPaths::FLOOR_ACCELERATION,
+                [times.clone()],
+                Scalars::new(values).columns(std::iter::repeat_n(4, n))?,
+            )
+            .context("cannot log the floor acceleration")?;
+            let shown: Vec<f64> = (0..n)
+                .flat_map(|i| displacement.at(i as f64 * dt).to_array().map(|d| d * 100.0))
+                .collect();
+            rec.send_columns(
+                EntityPaths::FLOOR_DISPLACEMENT,
+                [times],
+                Scalars::new(shown).columns(std::iter::repeat_n(3, n))?,
+            )
+            .context("cannot log the floor displacement")?;
+        }
+        rec.log_static(
+            EntityPaths::FLOOR_DISPLACEMENT,
+            &SeriesLines::new()
+                .with_names(["x (cm)", "y (cm)", "z (cm)"])
+                .with_colors(Palette::AXES3.map(color)),
+        )?;
+        rec.log_static(
+            EntityPaths::WALK_THRESHOLD,
+            &SeriesLines::new()
+                .with_names([format!("walking threshold ({} gal)", self.walk_threshold_gal)])
+                .with_colors([color(Palette::THRESHOLD)]),
+        )?;
+        rec.send_columns(
+            EntityPaths::WALK_THRESHOLD,
+            [TimeColumn::new_duration_secs(TIMELINE, [0.0, self.duration_secs])],
+            Scalars::new([self.walk_threshold_gal; 2]).columns_of_unit_batches()?,
+        )
+        .context("cannot log the walking threshold")?;
+        Ok(())
+    }
+
+    fn legend(&self, options: &RecordingOptions) -> String {
+        let kn_per_m = 1.0 / (options.force_arrow_m_per_n * 1000.0);
+        let frame = if options.absolute_view {
+            "**Absolute view**: the room moves with the floor's displacement (baseline-corrected double \
+             integration of the record); the grey outline is the floor at rest."
+        } else {
+            "Floor frame: the room stands still, the floor's motion is the acceleration series."
+        };
+        format!(
+            "# {name}\n\n\
+             Axes: x east, y north, z up, metres (MODEL.md §1). {frame}\n\n\
+             **Bodies** (head, hip and foot spheres of their particle radii; legs and trunk as lines), \
+             coloured by state: standing green, walking blue, falling orange, down red.\n\n\
+             **Contact arrows** start at the contact point and show the force on the first particle: \
+             **1 m of arrow = {kn_per_m:.3} kN** ({mm_per_n} mm/N). Colours: body-body magenta, \
+             body-obstacle cyan, body-floor brown.\n\n\
+             **Series** (timeline `sim_time`, s): contact forces in the body frame \
+             (forward-backward, left-right, vertical, N); angles from the vertical, degrees; \
+             CoP from its reference in the body frame, m; floor acceleration and the walking \
+             threshold, gal; floor displacement, cm.\n\n\
+             Frames at the output rate{every_step}; the angle, CoP and CoP-displacement series stay at \
+             the output rate.",
+            name = self.name,
+            mm_per_n = options.force_arrow_m_per_n * 1000.0,
+            every_step = if options.every_step_during_contact {
+                ", and every simulation step while any contact is active (for the bodies in contact, \
+                 the contact arrows and the contact forces)"
+            } else {
+                " only"
+            },
+        )
+    }
+}
+
+/// A point on the floor at height `z`.
+fn on_floor(p: DVec2, z: f64) -> [f32; 3] {
+    [p.x as f32, p.y as f32, z as f32]
+}
+
+/// Metres in single precision, as Rerun stores positions.
+pub(crate) fn f32x3(v: [f64; 3]) -> [f32; 3] {
+    v.map(|c| c as f32)
+}
+
+/// A rotation about +z.
+fn yaw_quaternion(yaw_rad: f64) -> Quaternion {
+    let (s, c) = (0.5 * yaw_rad).sin_cos();
+    Quaternion::from_xyzw([0.0, 0.0, s as f32, c as f32])
+}
