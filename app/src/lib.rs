@@ -5,5 +5,6 @@
 //! them directly.
 
 pub mod cli;
+pub mod editor;
 pub mod output;
 pub mod recording;

@@ -18,10 +18,16 @@ use quakesway_sim::scenario::ScenarioError;
     version,
     about = "Operators in a room during a strong earthquake: who stands, who falls, who hits what, and how hard."
 )]
+#[command(args_conflicts_with_subcommands = true)]
 pub struct Cli {
     /// What to do; without one, the editor opens.
     #[command(subcommand)]
     pub command: Option<Command>,
+    /// The scenario (or layout) the editor opens [default: scenarios/control-room-evacuation.ron].
+    pub scenario: Option<PathBuf>,
+    /// Render the editor, save a PNG of its window to this file and exit (for CI and the README).
+    #[arg(long, value_name = "FILE")]
+    pub screenshot: Option<PathBuf>,
 }
 
 /// The subcommands.
@@ -50,13 +56,35 @@ pub enum Command {
 /// Runs the command line.
 pub fn run(cli: Cli) -> anyhow::Result<()> {
     match cli.command {
-        None => anyhow::bail!("the editor is not built into this binary yet; see `quakesway --help`"),
+        None => crate::editor::run_editor(crate::editor::EditorOptions {
+            open: Some(cli.scenario.unwrap_or_else(default_scenario)),
+            // A screenshot leaves the user's recent files alone.
+            settings_path: cli
+                .screenshot
+                .is_none()
+                .then(crate::editor::files::EditorSettings::default_path)
+                .flatten(),
+            screenshot: cli.screenshot,
+        }),
         Some(Command::Run(args)) => run_command::run(&args),
         Some(Command::Check { files }) => check_command::run(&files),
         Some(Command::Motion(args)) => motion_command::run(&args),
         Some(Command::Schema { which }) => schema_command::run(which),
         Some(Command::Bench(args)) => bench_command::run(&args),
     }
+}
+
+/// The scenario the editor opens without arguments: `scenarios/control-room-evacuation.ron`
+/// in the current folder, or else in the source tree, so that `cargo run --release`
+/// works from anywhere in the repository.
+pub fn default_scenario() -> PathBuf {
+    let name = "scenarios/control-room-evacuation.ron";
+    let here = PathBuf::from(name);
+    if here.exists() {
+        return here;
+    }
+    let repo = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("..").join(name);
+    if repo.exists() { repo } else { here }
 }
 
 /// Marks an error as the user's input being wrong, for exit code 2.

@@ -1,0 +1,42 @@
+use quakesway_sim::ground_motion::{DEFAULT_SEED, SyntheticPreset};
+use quakesway_sim::scenario::{
+    Door, GroundMotionSource, GroundMotionSpec, Layout, LayoutSource, Scaling, Scenario, Wall,
+};
+
+use crate::editor::document::Document;
+
+/// File → New: a 10 m × 8 m room with four walls and a door, no operators
+/// yet, and the tohoku-like record's first 62 s (the span the paper's cases use).
+pub fn new_document() -> Document {
+    let mut layout = Layout::open_floor([10.0, 8.0]);
+    layout.name = "room".to_owned();
+    let (x0, y0, x1, y1) = (0.2, 0.2, 9.8, 7.8);
+    for (name, a, b) in [
+        ("south wall", [x0, y0], [x1, y0]),
+        ("east wall", [x1, y0], [x1, y1]),
+        ("north wall", [x1, y1], [x0, y1]),
+        ("west wall", [x0, y1], [x0, y0]),
+    ] {
+        layout.walls.push(Wall::new(name, a, b));
+    }
+    layout.doors.push(Door {
+        name: "door".to_owned(),
+        centre_m: [2.0, y0],
+        width_m: 1.0,
+    });
+    let mut scenario = Scenario::new(
+        LayoutSource::Inline(Layout::open_floor([0.0, 0.0])),
+        Vec::new(),
+        GroundMotionSpec {
+            source: GroundMotionSource::Synthetic {
+                preset: SyntheticPreset::TohokuLike,
+                seed: DEFAULT_SEED,
+            },
+            scale: Scaling::None,
+            axis_rotation_deg: 0.0,
+            window_secs: Some([0.0, 62.0]),
+        },
+    );
+    scenario.name = "untitled".to_owned();
+    Document::new(scenario, layout)
+}

@@ -1,0 +1,23 @@
+//! The panels around the plan view: menus, tools and palette, properties, ground motion, run, results, issues and the status bar.
+
+mod fields;
+mod ground_motion_panel;
+mod issues_panel;
+mod menu_bar;
+mod operator_properties;
+mod properties_panel;
+mod results_panel;
+mod run_panel;
+mod side_panel;
+mod status_bar;
+mod tools_panel;
+
+pub use ground_motion_panel::ground_motion_ui;
+pub use issues_panel::issues_panel_ui;
+pub use menu_bar::menu_bar_ui;
+pub use properties_panel::properties_ui;
+pub use results_panel::results_panel_ui;
+pub use run_panel::{progress_text, run_panel_ui};
+pub use side_panel::side_panel_ui;
+pub use status_bar::status_bar_ui;
+pub use tools_panel::tools_panel_ui;

@@ -1,0 +1,20 @@
+//! The plan view: camera, tools, hit testing, drags and the painting of the room, operators, runs and issues.
+
+mod hit_test;
+mod paint_grid;
+mod paint_layout;
+mod paint_marks;
+mod paint_operators;
+mod paint_text;
+mod plan_camera;
+mod plan_drag;
+mod plan_style;
+mod plan_view;
+mod tool;
+
+pub use hit_test::{Handle, Hit, closest_on_segment, distance_to_segment, handles, hit_test, items_in_box};
+pub use plan_camera::PlanCamera;
+pub use plan_drag::{DragKind, PlanDrag};
+pub use plan_style::PlanStyle;
+pub use plan_view::plan_view_ui;
+pub use tool::Tool;

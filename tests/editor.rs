@@ -1,0 +1,487 @@
+//! The scenario editor driven as a user would, through `egui_kittest`:
+//! clicks, drags and keys on the real UI, with assertions on the document
+//! and the run state.
+
+use std::path::{Path, PathBuf};
+use std::time::{Duration, Instant};
+
+use egui::{Event, Key, Modifiers, PointerButton, Pos2, Vec2};
+use egui_kittest::Harness;
+use egui_kittest::kittest::Queryable as _;
+use quakesway_app::editor::run::RunStatus;
+use quakesway_app::editor::{EditorApp, EditorOptions};
+use quakesway_sim::scenario::{DocumentFormat, FurnitureKind, LayoutSource, Scenario, parse_document, write_document};
+
+fn repo() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("..")
+}
+
+fn harness(open: Option<PathBuf>) -> Harness<'static, EditorApp> {
+    let app = EditorApp::new(EditorOptions {
+        open,
+        settings_path: None,
+        screenshot: None,
+    });
+    let mut h = Harness::builder()
+        .with_size(Vec2::new(1500.0, 950.0))
+        // The JMA classes (5弱, 6強) need a CJK font the test fonts lack.
+        .allow_missing_glyphs()
+        // A run or a loading record repaints on purpose; `run` waits that long at most.
+        .with_max_steps(40)
+        .build_ui_state(|ui, app: &mut EditorApp| app.ui(ui), app);
+    // The ground motion loads in the background; let it finish so that the
+    // UI settles between user actions.
+    let start = Instant::now();
+    while h.query_by_label_contains("loading the ground motion").is_some() && start.elapsed() < Duration::from_secs(60)
+    {
+        std::thread::sleep(Duration::from_millis(20));
+        h.step();
+    }
+    h.run();
+    h
+}
+
+/// A click of the primary button at a screen position, one event per frame.
+fn click_at(h: &mut Harness<'_, EditorApp>, p: Pos2) {
+    h.event(Event::PointerMoved(p));
+    for pressed in [true, false] {
+        h.event(Event::PointerButton {
+            pos: p,
+            button: PointerButton::Primary,
+            pressed,
+            modifiers: Modifiers::NONE,
+        });
+    }
+    h.run();
+}
+
+/// A drag with the primary button from `a` to `b`, through a midpoint.
+fn drag(h: &mut Harness<'_, EditorApp>, a: Pos2, b: Pos2) {
+    h.event(Event::PointerMoved(a));
+    h.event(Event::PointerButton {
+        pos: a,
+        button: PointerButton::Primary,
+        pressed: true,
+        modifiers: Modifiers::NONE,
+    });
+    h.event(Event::PointerMoved(a + (b - a) * 0.5));
+    h.event(Event::PointerMoved(b));
+    h.event(Event::PointerButton {
+        pos: b,
+        button: PointerButton::Primary,
+        pressed: false,
+        modifiers: Modifiers::NONE,
+    });
+    h.run();
+}
+
+fn floor(h: &Harness<'_, EditorApp>, x: f64, y: f64) -> Pos2 {
+    h.state().floor_to_screen([x, y])
+}
+
+fn click_button(h: &mut Harness<'_, EditorApp>, label: &'static str) {
+    h.get_by_label(label).click();
+    // While a run goes, the UI repaints on purpose and never settles.
+    h.run_ok();
+}
+
+/// Replaces the text of the field labelled `label`.
+fn type_into(h: &mut Harness<'_, EditorApp>, label: &'static str, text: &str) {
+    h.get_by_label(label).click();
+    h.run();
+    h.key_press_modifiers(Modifiers::COMMAND, Key::A);
+    h.run();
+    h.get_by_label(label).type_text(text);
+    h.run();
+}
+
+#[test]
+fn place_a_console_and_an_operator_move_them_undo_and_redo() {
+    let mut h = harness(None);
+    h.run();
+    let doc = h.state().document();
+    assert!(doc.layout.furniture.is_empty() && doc.scenario.operators.is_empty());
+
+    click_button(&mut h, "Console");
+    let p = floor(&h, 5.03, 4.98);
+    click_at(&mut h, p);
+    let f = &h.state().document().layout.furniture;
+    assert_eq!(f.len(), 1, "a click with the console tool places one console");
+    assert_eq!((f[0].kind, f[0].name.as_str()), (FurnitureKind::Console, "console-1"));
+    assert_eq!(f[0].centre_m, [5.0, 5.0], "placed on the 0.1 m grid");
+    assert_eq!(f[0].size_m, [1.8, 0.9, 0.95]);
+
+    click_button(&mut h, "Operator");
+    let p = floor(&h, 5.0, 3.0);
+    click_at(&mut h, p);
+    let ops = &h.state().document().scenario.operators;
+    assert_eq!(ops.len(), 1);
+    assert_eq!(ops[0].start_m, [5.0, 3.0]);
+    assert!(
+        h.state().live_check().issues.is_ok(),
+        "{:?}",
+        h.state().live_check().issues
+    );
+
+    // Move the console, then the operator, by dragging them.
+    let (a, b) = (floor(&h, 5.0, 5.0), floor(&h, 6.52, 5.49));
+    drag(&mut h, a, b);
+    assert_eq!(h.state().document().layout.furniture[0].centre_m, [6.5, 5.5]);
+    let (a, b) = (floor(&h, 5.0, 3.0), floor(&h, 3.0, 3.2));
+    drag(&mut h, a, b);
+    assert_eq!(h.state().document().scenario.operators[0].start_m, [3.0, 3.2]);
+    let labels: Vec<String> = h.state().history().undo_labels().map(str::to_owned).collect();
+    assert_eq!(
+        labels,
+        ["Place console", "Place operator", "Move console-1", "Move operator-1"]
+    );
+
+    // Undo with the button and the keyboard, redo with the keyboard.
+    click_button(&mut h, "Undo");
+    assert_eq!(h.state().document().scenario.operators[0].start_m, [5.0, 3.0]);
+    h.key_press_modifiers(Modifiers::COMMAND, Key::Z);
+    h.run();
+    assert_eq!(h.state().document().layout.furniture[0].centre_m, [5.0, 5.0]);
+    assert_eq!(h.state().history().redo_label(), Some("Move console-1"));
+    h.key_press_modifiers(Modifiers::COMMAND.plus(Modifiers::SHIFT), Key::Z);
+    h.run();
+    assert_eq!(h.state().document().layout.furniture[0].centre_m, [6.5, 5.5]);
+    click_button(&mut h, "Redo");
+    assert_eq!(h.state().document().scenario.operators[0].start_m, [3.0, 3.2]);
+
+    // Rotate with R (15° snaps), copy and paste, delete.
+    let p = floor(&h, 6.5, 5.5);
+    click_at(&mut h, p);
+    h.key_press(Key::R);
+    h.run();
+    assert_eq!(h.state().document().layout.furniture[0].yaw_deg, 15.0);
+    h.key_press_modifiers(Modifiers::COMMAND, Key::C);
+    h.key_press_modifiers(Modifiers::COMMAND, Key::V);
+    h.run();
+    let f = &h.state().document().layout.furniture;
+    assert_eq!(f.len(), 2);
+    assert_eq!((f[1].name.as_str(), f[1].centre_m), ("console-2", [7.0, 5.0]));
+    h.key_press(Key::Delete);
+    h.run();
+    assert_eq!(h.state().document().layout.furniture.len(), 1);
+
+    // An operator placed inside the console is flagged, with the same check
+    // as `quakesway check`, and shown in the Issues tab.
+    click_button(&mut h, "Operator");
+    let p = floor(&h, 6.5, 5.5);
+    click_at(&mut h, p);
+    let issues = &h.state().live_check().issues;
+    assert!(
+        issues.errors.iter().any(|e| e.field == "operators[1].start_m"
+            && e.message.contains("inside furniture \"console-1\"")
+            && e.at_m == Some([6.5, 5.5])),
+        "{issues:?}"
+    );
+    h.get_by_label_contains("Issues (").click();
+    h.run();
+    assert!(h.query_all_by_label_contains("starts inside furniture").count() > 0);
+    assert!(h.state().is_dirty());
+    assert!(h.state().window_title().contains('*'));
+}
+
+/// Copies the shipped control room (scenario and layout file) into a temporary folder.
+fn copy_control_room(dir: &Path) -> PathBuf {
+    std::fs::create_dir_all(dir.join("scenarios")).unwrap();
+    std::fs::create_dir_all(dir.join("layouts")).unwrap();
+    let scenario = dir.join("scenarios/control-room-evacuation.ron");
+    std::fs::copy(repo().join("scenarios/control-room-evacuation.ron"), &scenario).unwrap();
+    std::fs::copy(
+        repo().join("layouts/main-control-room.ron"),
+        dir.join("layouts/main-control-room.ron"),
+    )
+    .unwrap();
+    scenario
+}
+
+#[test]
+fn save_and_reload_give_the_same_bytes() {
+    let dir = tempfile::tempdir().unwrap();
+    let scenario_path = copy_control_room(dir.path());
+    let original_scenario = std::fs::read(&scenario_path).unwrap();
+    let mut h = harness(Some(scenario_path.clone()));
+    h.run();
+    assert_eq!(h.state().document().layout.furniture.len(), 19);
+    assert!(!h.state().is_dirty());
+
+    // Edit the room: a desk from the palette.
+    click_button(&mut h, "Desk");
+    let p = floor(&h, 15.0, 6.0);
+    click_at(&mut h, p);
+    assert!(h.state().is_dirty());
+    h.key_press_modifiers(Modifiers::COMMAND, Key::S);
+    h.run();
+    assert!(!h.state().is_dirty(), "{:?}", h.state().error());
+    assert!(!h.state().window_title().contains('*'));
+    // Only the room changed: the scenario file keeps its bytes and comments.
+    assert_eq!(std::fs::read(&scenario_path).unwrap(), original_scenario);
+    let layout_path = dir.path().join("layouts/main-control-room.ron");
+    let layout_text = std::fs::read_to_string(&layout_path).unwrap();
+    assert!(layout_text.contains("name: \"desk-1\""));
+
+    // Save the scenario under a new name through the dialog.
+    h.get_by_label("File").click();
+    h.run();
+    click_button(&mut h, "Save as…");
+    type_into(&mut h, "File name", "copy.ron");
+    click_button(&mut h, "Save");
+    assert!(h.state().error().is_none(), "{:?}", h.state().error());
+    let copy = dir.path().join("scenarios/copy.ron");
+    let first = std::fs::read(&copy).unwrap();
+    assert_eq!(
+        first, original_scenario,
+        "an unchanged scenario is written as it was read"
+    );
+
+    // Change the scenario itself, save, reload in a fresh editor, save again: same bytes.
+    click_button(&mut h, "Operator");
+    let p = floor(&h, 14.0, 3.0);
+    click_at(&mut h, p);
+    h.key_press_modifiers(Modifiers::COMMAND, Key::S);
+    h.run();
+    let saved = std::fs::read(&copy).unwrap();
+    let text = String::from_utf8(saved.clone()).unwrap();
+    let parsed: Scenario = parse_document(&text, DocumentFormat::Ron, &copy).unwrap();
+    assert_eq!(parsed.operators.len(), 7);
+    assert_eq!(
+        parsed.layout,
+        LayoutSource::File("../layouts/main-control-room.ron".to_owned())
+    );
+    assert_eq!(
+        write_document(&parsed, DocumentFormat::Ron).as_bytes(),
+        saved.as_slice()
+    );
+
+    let mut again = harness(Some(copy.clone()));
+    again.run();
+    assert!(!again.state().is_dirty());
+    assert_eq!(again.state().document(), h.state().document());
+    let copy2 = dir.path().join("scenarios/copy2.ron");
+    assert!(again.state_mut().save_to(&copy2));
+    assert_eq!(
+        std::fs::read(&copy2).unwrap(),
+        saved,
+        "save → reload → save gives the same bytes"
+    );
+
+    // The room saved on its own is a layout file another scenario can use.
+    let room = dir.path().join("layouts/room-copy.ron");
+    assert!(again.state_mut().save_layout_to(&room));
+    assert_eq!(
+        again.state().document().scenario.layout,
+        LayoutSource::File("../layouts/room-copy.ron".to_owned())
+    );
+    assert_eq!(std::fs::read(&room).unwrap(), std::fs::read(&layout_path).unwrap());
+}
+
+/// A scenario of `duration` simulated seconds on a still floor, in `dir`.
+fn still_scenario(dir: &Path, duration_secs: f64) -> PathBuf {
+    let path = dir.join("still.ron");
+    let text = format!(
+        r#"Scenario(
+    name: "still",
+    layout: Inline(Layout(name: "room", floor_size_m: (6.0, 6.0))),
+    operators: [
+        OperatorSpec(name: "a", start_m: (2.0, 2.0)),
+        OperatorSpec(name: "b", start_m: (4.0, 4.0), goal_m: Some((4.0, 5.0))),
+    ],
+    ground_motion: GroundMotionSpec(source: Still),
+    duration_secs: Some({duration_secs}),
+)
+"#
+    );
+    std::fs::write(&path, text).unwrap();
+    path
+}
+
+fn wait_until(h: &mut Harness<'_, EditorApp>, timeout: Duration, done: impl Fn(&EditorApp) -> bool) -> bool {
+    let start = Instant::now();
+    while start.elapsed() < timeout {
+        h.step();
+        if done(h.state()) {
+            return true;
+        }
+        std::thread::sleep(Duration::from_millis(10));
+    }
+    false
+}
+
+fn dir_is_empty(dir: &Path) -> bool {
+    std::fs::read_dir(dir).map_or(true, |mut d| d.next().is_none())
+}
+
+#[test]
+fn start_a_run_see_progress_and_cancel_it() {
+    let dir = tempfile::tempdir().unwrap();
+    // Long enough that it cannot finish during the test.
+    let scenario = still_scenario(dir.path(), 100_000.0);
+    let out = dir.path().join("out");
+    let mut h = harness(Some(scenario));
+    h.state_mut().set_output_folder(Some(out.clone()));
+    h.run();
+    click_button(&mut h, "Runs");
+    click_button(&mut h, "▶ Run");
+    assert!(
+        wait_until(&mut h, Duration::from_secs(60), |app| app
+            .run_view()
+            .progress
+            .is_some_and(|p| p.sim_secs > 0.05)),
+        "no progress: {:?}",
+        h.state().run_view().status
+    );
+    assert_eq!(h.state().run_view().status, RunStatus::Running);
+    let progress = h.state().run_view().progress.unwrap();
+    assert_eq!(progress.duration_secs, 100_000.0);
+    assert!(progress.speed > 0.0 && progress.eta_secs.is_finite());
+    // The progress line, and live snapshots for the plan view.
+    assert!(h.query_all_by_label_contains("s simulated").count() > 0);
+    assert!(wait_until(&mut h, Duration::from_secs(10), |app| app
+        .run_view()
+        .live_frame
+        .is_some()));
+    let scratch = h
+        .state()
+        .run_view()
+        .scratch_dir
+        .clone()
+        .expect("the run has a scratch folder");
+    assert!(scratch.exists());
+
+    // Pause: simulated time stops.
+    h.get_all_by_label("Pause").next().unwrap().click();
+    h.step();
+    std::thread::sleep(Duration::from_millis(300));
+    h.step();
+    let paused_at = h.state().run_view().progress.unwrap().sim_secs;
+    std::thread::sleep(Duration::from_millis(300));
+    h.step();
+    assert_eq!(h.state().run_view().status, RunStatus::Paused);
+    assert_eq!(h.state().run_view().progress.unwrap().sim_secs, paused_at);
+    h.get_all_by_label("Resume").next().unwrap().click();
+    h.step();
+
+    h.get_all_by_label("Cancel").next().unwrap().click();
+    let clicked = Instant::now();
+    assert!(wait_until(&mut h, Duration::from_secs(5), |app| app.run_view().status
+        == RunStatus::Cancelled));
+    let took = clicked.elapsed();
+    assert!(took < Duration::from_millis(500), "cancel took {took:?}");
+    assert!(h.state().run_view().result.is_none());
+    assert!(dir_is_empty(&out), "a cancelled run writes nothing");
+    assert!(!scratch.exists(), "the scratch folder and its partial files are gone");
+}
+
+#[test]
+fn a_completed_run_writes_its_results_and_can_be_scrubbed() {
+    let dir = tempfile::tempdir().unwrap();
+    let scenario = still_scenario(dir.path(), 0.3);
+    let out = dir.path().join("out");
+    let mut h = harness(Some(scenario));
+    h.state_mut().set_output_folder(Some(out.clone()));
+    h.run();
+    click_button(&mut h, "Runs");
+    click_button(&mut h, "▶ Run");
+    assert!(
+        wait_until(&mut h, Duration::from_secs(120), |app| !app
+            .run_view()
+            .status
+            .is_active()),
+        "the run did not end"
+    );
+    assert_eq!(h.state().run_view().status, RunStatus::Finished);
+    let result = h.state().run_view().result.as_ref().unwrap();
+    assert_eq!(result.summary.operators.len(), 2);
+    assert_eq!(result.frames.frames().len(), 31, "0 to 0.3 s at 100 Hz");
+    for name in ["summary.json", "timeseries.csv"] {
+        assert!(out.join(name).is_file(), "{name} written on completion");
+    }
+    assert!(result.has_rrd, "the run was recorded for Rerun: {:?}", result.notes);
+    h.run();
+
+    // Save the recording and export the results through the dialogs.
+    click_button(&mut h, "Save .rrd…");
+    type_into(&mut h, "File name", dir.path().join("saved.rrd").to_str().unwrap());
+    click_button(&mut h, "Save");
+    assert!(h.state().error().is_none(), "{:?}", h.state().error());
+    assert!(std::fs::metadata(dir.path().join("saved.rrd")).unwrap().len() > 0);
+    let export = dir.path().join("export");
+    std::fs::create_dir(&export).unwrap();
+    click_button(&mut h, "Export results…");
+    type_into(&mut h, "Folder", export.to_str().unwrap());
+    h.key_press(Key::Enter);
+    h.run();
+    click_button(&mut h, "Choose this folder");
+    for name in ["summary.json", "timeseries.csv", "run.rrd"] {
+        assert!(export.join(name).is_file(), "{name} exported");
+    }
+    let summary: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(export.join("summary.json")).unwrap()).unwrap();
+    assert_eq!(summary["operators"][1]["name"], "b");
+
+    click_button(&mut h, "Results");
+    assert_eq!(h.query_all_by_label("stood").count(), 2, "both operators stood");
+    // Scrub back to the start with the frame buttons.
+    for _ in 0..40 {
+        h.get_by_label("◀").click();
+        h.step();
+    }
+    h.run();
+    assert_eq!(h.state().run_view().cursor_secs, 0.0);
+    assert_eq!(h.state().run_view().frame_to_show().map(|f| f.step), Some(0));
+}
+
+#[test]
+fn opening_a_broken_file_shows_the_error_with_file_field_and_position() {
+    let dir = tempfile::tempdir().unwrap();
+    let broken = dir.path().join("broken.ron");
+    std::fs::write(
+        &broken,
+        "Scenario(\n    layout: Inline(Layout(floor_size_m: (5.0, 5.0))),\n    operators: [\n        OperatorSpec(name: \"a\", start_m: \"here\"),\n    ],\n    ground_motion: GroundMotionSpec(source: Still),\n)\n",
+    )
+    .unwrap();
+    let mut h = harness(None);
+    h.run();
+    let before = h.state().document().clone();
+    h.get_by_label("File").click();
+    h.run();
+    click_button(&mut h, "Open…");
+    type_into(&mut h, "File name", broken.to_str().unwrap());
+    click_button(&mut h, "Open");
+    let error = h.state().error().expect("an error is shown").to_owned();
+    assert!(error.contains("broken.ron"), "{error}");
+    assert!(error.contains("operators[0].start_m"), "{error}");
+    assert!(error.contains("line 4"), "{error}");
+    assert!(h.query_by_label_contains("operators[0].start_m").is_some());
+    assert_eq!(h.state().document(), &before, "the document is untouched");
+    click_button(&mut h, "Dismiss");
+    assert!(h.state().error().is_none());
+}
+
+#[test]
+fn unsaved_changes_are_asked_about_before_they_are_lost() {
+    let mut h = harness(None);
+    click_button(&mut h, "Operator");
+    let p = floor(&h, 5.0, 4.0);
+    click_at(&mut h, p);
+    assert!(h.state().is_dirty());
+    h.get_by_label("File").click();
+    h.run();
+    click_button(&mut h, "New");
+    assert!(h.query_by_label("Unsaved changes").is_some(), "a prompt appears");
+    click_button(&mut h, "Cancel");
+    assert_eq!(
+        h.state().document().scenario.operators.len(),
+        1,
+        "Cancel keeps the edits"
+    );
+    h.key_press_modifiers(Modifiers::COMMAND, Key::N);
+    h.run();
+    click_button(&mut h, "Discard changes");
+    assert!(h.state().document().scenario.operators.is_empty());
+    assert!(!h.state().is_dirty());
+    assert!(h.state().history().undo_label().is_none());
+}
