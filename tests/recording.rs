@@ -214,6 +214,32 @@ fn a_recording_of_case_a_is_true_to_the_simulation() {
     for (k, particle) in ParticleKind::ALL.into_iter().enumerate() {
         let name = particle.name();
         let rows = rec.rows_f64(&format!("/series/model-1/contact_force/{name}"), "Scalars:scalars");
+        // Every output-rate frame (a viewer zoomed out averages the points
+        // within a pixel, and would draw a ramp from a lone zero long
+        // before), and a zero row just before each run of non-zero rows, so
+        // that a line plot of it is that of every step.
+        let mut row_times: Vec<i64> = rows.iter().map(|(t, _)| *t).collect();
+        row_times.dedup();
+        assert_eq!(row_times.len(), rows.len(), "model-1 {name}: one row per instant");
+        assert!(
+            rows.len() as u64 >= expected.output_frames,
+            "model-1 {name}: {} rows, {} output frames",
+            rows.len(),
+            expected.output_frames
+        );
+        for w in rows.windows(2) {
+            let (before, after) = (&w[0], &w[1]);
+            let nonzero = |v: &[f64]| v.iter().any(|x| *x != 0.0);
+            if nonzero(&after.1) && !nonzero(&before.1) {
+                assert!(
+                    after.0 - before.0 <= (0.01e9 as i64) + 1,
+                    "model-1 {name}: zero at {} ns, then {:?} at {} ns",
+                    before.0,
+                    after.1,
+                    after.0
+                );
+            }
+        }
         let logged = peaks(&rows);
         let exact = expected.summary.as_ref().unwrap().operators[0]
             .peak_contact_force_n
@@ -604,13 +630,15 @@ fn connect_streams_the_whole_run_to_a_real_rerun_server() {
     };
     let dir = tempfile::tempdir().unwrap();
     let saved = dir.path().join("saved-by-server.rrd");
-    let mut server = std::process::Command::new(rerun)
+    let mut command = std::process::Command::new(rerun);
+    command
         .args(["--serve-grpc", "--port", &port.to_string(), "--save"])
         .arg(&saved)
         .stdout(std::process::Stdio::null())
-        .stderr(std::process::Stdio::null())
-        .spawn()
-        .unwrap();
+        .stderr(std::process::Stdio::null());
+    // pip's `rerun` is a Python script that starts the real binary: stop
+    // them both, even when an assertion fails.
+    let server = ServerProcess(command.spawn().unwrap());
     let url = format!("rerun+http://127.0.0.1:{port}/proxy");
     let started = Instant::now();
     while std::net::TcpStream::connect(("127.0.0.1", port)).is_err() {
@@ -652,8 +680,21 @@ fn connect_streams_the_whole_run_to_a_real_rerun_server() {
             }
         }
     }
-    let _ = server.kill();
-    let _ = server.wait();
+    drop(server);
     assert!(want > 6000, "{want} frames of model-1");
     assert_eq!(got, want, "every frame of model-1 reached the server");
+}
+
+/// A child process and its own children, stopped when dropped.
+struct ServerProcess(std::process::Child);
+
+impl Drop for ServerProcess {
+    fn drop(&mut self) {
+        #[cfg(unix)]
+        let _ = std::process::Command::new("pkill")
+            .args(["-TERM", "-P", &self.0.id().to_string()])
+            .status();
+        let _ = self.0.kill();
+        let _ = self.0.wait();
+    }
 }

@@ -33,12 +33,11 @@ use rerun::{EntityPath, EntityPathPart};
 ///   view only).
 /// - `series/<name>/contact_force/{head,hip,foot}`: body-body and
 ///   body-obstacle contact force in the body frame: forward-backward,
-///   left-right, vertical, N; sparse: a zero at the first frame, then every
-///   frame where the force is not zero, with the zero frames just before and
+///   left-right, vertical, N; at the output rate, and of the extra frames
+///   those where the force is not zero, with the zero frames just before and
 ///   after each contact (a line plot is the same as of every frame).
 /// - `series/<name>/floor_impact/{head,hip}`: the same for floor impacts after
-///   a fall (logged while the particle touches the floor, with a zero before
-///   and after).
+///   a fall.
 /// - `series/<name>/angles`: θ1 and θ2 forward-backward, θ1 and θ2
 ///   left-right, degrees (at the output rate: smooth on that scale).
 /// - `series/<name>/cop`: CoP displacement from its reference in the body

@@ -28,8 +28,8 @@ pub(crate) struct OperatorTrack {
     pub force_unlogged_secs: [Option<f64>; 3],
     /// Whether head and hip were last touching the floor.
     pub floor_impact_shown: [bool; 2],
-    /// Time of the operator's last row, s.
-    pub last_row_secs: Option<f64>,
+    /// Like [`Self::force_unlogged_secs`], for the floor impacts.
+    pub floor_unlogged_secs: [Option<f64>; 2],
 }
 
 impl OperatorTrack {
@@ -46,7 +46,7 @@ impl OperatorTrack {
             force_started: [false; 3],
             force_unlogged_secs: [None; 3],
             floor_impact_shown: [false; 2],
-            last_row_secs: None,
+            floor_unlogged_secs: [None; 2],
         }
     }
 }

@@ -24,10 +24,10 @@ use crate::output::text_summary;
 ///
 /// What changes rarely is logged only when it changes (the viewer shows the
 /// latest value at any time): an operator's colour, the contact arrows
-/// (while contacts are active, then once empty), floor impacts (while the
-/// particle touches the floor, with a zero before and after), and so are
-/// the contact force series (where not zero, with a zero before and after),
-/// so that a plot is the same as with every row.
+/// (while contacts are active, then once empty). The contact force and
+/// floor impact series have the output-rate rows and, of the extra rows,
+/// those where the force is not zero with a zero before and after, so that
+/// a plot is the same as with every row.
 pub(crate) struct RecordingWorker {
     rec: RecordingStream,
     options: RecordingOptions,
@@ -158,10 +158,12 @@ impl RecordingWorker {
         ];
         rec.send_columns(state.body.clone(), [times], columns)?;
 
-        // Contact forces, sparse: a zero row at the operator's first frame,
-        // every row where the force is not zero, and the zero rows just
-        // before and after each contact. A line plot of that is the plot of
-        // every row; the peaks are all there.
+        // Contact forces: every output-rate row, and every extra row where
+        // the force is not zero, with the zero rows just before and after
+        // each contact. A line plot of that is the plot of every row; the
+        // peaks are all there. (Rows only around contacts would be enough in
+        // principle, but the viewer averages the points within a pixel when
+        // zoomed out and would draw a ramp from the last zero long before.)
         for k in 0..3 {
             let mut at = Vec::new();
             let mut values = Vec::new();
@@ -179,7 +181,7 @@ impl RecordingWorker {
                     at.push(before);
                     values.extend([0.0; 3]);
                 }
-                if nonzero || shown || first {
+                if nonzero || shown || first || block.on_output_rate[*f] {
                     at.push(t);
                     values.extend(force.to_array());
                     state.force_started[k] = true;
@@ -245,7 +247,6 @@ impl RecordingWorker {
 
         self.mode_colours(block, op, rows)?;
         self.floor_impacts(block, op, rows)?;
-        self.operators[op].last_row_secs = rows.last().map(|(f, _)| block.times_secs[*f]);
         Ok(())
     }
 
@@ -277,36 +278,37 @@ impl RecordingWorker {
         Ok(())
     }
 
-    /// Floor impact forces of head and hip: while the particle touches the
-    /// floor, with a zero row just before and just after.
+    /// Floor impact forces of head and hip: at the output rate, and every
+    /// row while the particle touches the floor, with a zero row just before
+    /// and just after.
     fn floor_impacts(&mut self, block: &FrameBlock, op: usize, rows: &Rows<'_>) -> anyhow::Result<()> {
         let state = &mut self.operators[op];
         for k in 0..2 {
             let mut at = Vec::new();
             let mut values = Vec::new();
             let mut shown = state.floor_impact_shown[k];
-            let mut before = state.last_row_secs;
+            let mut unlogged = state.floor_unlogged_secs[k];
             for (f, o) in rows {
                 let force = o.floor_force_body_n[k];
                 let touching = force != DVec3::ZERO;
                 let t = block.times_secs[*f];
                 if touching
                     && !shown
-                    && let Some(before) = before
+                    && let Some(before) = unlogged
                 {
                     at.push(before);
                     values.extend([0.0; 3]);
                 }
-                if touching {
+                if touching || shown || block.on_output_rate[*f] {
                     at.push(t);
                     values.extend(force.to_array());
-                } else if shown {
-                    at.push(t);
-                    values.extend([0.0; 3]);
+                    unlogged = None;
+                } else {
+                    unlogged = Some(t);
                 }
                 shown = touching;
-                before = Some(t);
             }
+            state.floor_unlogged_secs[k] = unlogged;
             state.floor_impact_shown[k] = shown;
             if at.is_empty() {
                 continue;
