@@ -307,6 +307,17 @@ fn a_recording_of_case_a_is_true_to_the_simulation() {
         rec.blueprint_texts("TimePanelBlueprint:timeline")
             .contains(&TIMELINE.to_owned())
     );
+    // The 3D view opens looking at where the operators walk: Case A's routes
+    // span (1, 1) to (5, 5).
+    let targets = rec.blueprint_vec3("EyeControls3D:look_target");
+    assert_eq!(targets.len(), 1, "{targets:?}");
+    assert!(targets[0].0.ends_with("/EyeControls3D"), "{targets:?}");
+    assert_eq!(targets[0].1, [3.0, 3.0, 0.8]);
+    let eyes = rec.blueprint_vec3("EyeControls3D:position");
+    assert!(
+        eyes[0].1[1] < 0.0 && eyes[0].1[2] > 3.0,
+        "south of and above the routes: {eyes:?}"
+    );
 }
 
 #[test]

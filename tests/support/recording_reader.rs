@@ -200,4 +200,21 @@ impl RecordingReader {
         }
         by_entity.into_values().filter_map(|(o, c)| Some((o?, c?))).collect()
     }
+
+    /// Every value of a 3-vector `component` in the blueprint, with the
+    /// entity path (as `/a/b`) it is at.
+    pub fn blueprint_vec3(&self, component: &str) -> Vec<(String, [f32; 3])> {
+        let mut out = Vec::new();
+        for chunk in &self.blueprint {
+            if let Some(d) = chunk
+                .component_descriptors()
+                .find(|d| d.component.as_str() == component)
+            {
+                for row in chunk.iter_slices::<[f32; 3]>(d.component) {
+                    out.extend(row.iter().map(|v| (chunk.entity_path().to_string(), *v)));
+                }
+            }
+        }
+        out
+    }
 }

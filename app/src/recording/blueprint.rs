@@ -5,11 +5,37 @@ use rerun::blueprint::{
     TimePanel, TimeSeriesView, Vertical,
 };
 use rerun::external::re_log_types::{BlueprintActivationCommand, LogMsg, StoreKind};
-use rerun::external::re_sdk_types::blueprint::archetypes::TimeAxis;
+use rerun::external::re_sdk_types::blueprint::archetypes::{EyeControls3D, TimeAxis};
 use rerun::external::re_sdk_types::blueprint::components::TimeRange;
 use rerun::{EntityPath, RecordingStream, RecordingStreamBuilder};
 
 use super::{EntityPaths, TIMELINE};
+
+/// Where the 3D view's eye starts: at `position_m`, looking at
+/// `look_target_m` (floor frame, m).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct Eye {
+    /// The eye, m.
+    pub position_m: [f32; 3],
+    /// What it looks at and orbits around, m.
+    pub look_target_m: [f32; 3],
+}
+
+impl Eye {
+    /// An eye south of and above the box `min_m`..`max_m` on the floor
+    /// (where the operators are and go), looking down at its centre at
+    /// 35°, far enough back to see all of it.
+    pub fn overlooking(min_m: [f64; 2], max_m: [f64; 2]) -> Self {
+        let centre = [0.5 * (min_m[0] + max_m[0]), 0.5 * (min_m[1] + max_m[1])];
+        let extent = (max_m[0] - min_m[0]).max(max_m[1] - min_m[1]).max(2.0);
+        let distance = 1.6 * extent + 2.5;
+        let (down, back) = 35f64.to_radians().sin_cos();
+        Self {
+            position_m: [centre[0], centre[1] - distance * back, 0.8 + distance * down].map(|c| c as f32),
+            look_target_m: [centre[0], centre[1], 0.8].map(|c| c as f32),
+        }
+    }
+}
 
 /// The layout a recording opens with, for operators named `operators`:
 ///
@@ -23,8 +49,8 @@ use super::{EntityPaths, TIMELINE};
 ///   the floor displacement.
 ///
 /// The time panel is on the `sim_time` timeline. (What the Rust blueprint
-/// API cannot say, that every plot shows the whole run, is added by the
-/// recording itself.)
+/// API cannot say, that every plot shows the whole run and where the 3D
+/// view's eye starts, is added by the recording itself.)
 pub fn default_blueprint(operators: &[String]) -> Blueprint {
     layout(operators).0
 }
@@ -33,9 +59,9 @@ pub fn default_blueprint(operators: &[String]) -> Blueprint {
 /// showing the whole run rather than a window around the time cursor: the
 /// time axis of each time series view is a view property, which the Rust
 /// blueprint API of 0.36 does not set, so it is logged into the blueprint
-/// store beside the layout.
-pub(crate) fn send_default_blueprint(rec: &RecordingStream, operators: &[String]) -> anyhow::Result<()> {
-    let (blueprint, plots) = layout(operators);
+/// store beside the layout; so is where the 3D view's eye starts.
+pub(crate) fn send_default_blueprint(rec: &RecordingStream, operators: &[String], eye: Eye) -> anyhow::Result<()> {
+    let (blueprint, plots, scene) = layout(operators);
     let application_id = rec
         .store_info()
         .map(|info| info.application_id().clone())
@@ -67,6 +93,15 @@ pub(crate) fn send_default_blueprint(rec: &RecordingStream, operators: &[String]
             &TimeAxis::update_fields().with_view_range(TimeRange(rerun::datatypes::TimeRange::EVERYTHING)),
         )?;
     }
+    if let Some(scene) = scene {
+        axes.log(
+            scene.join(&EntityPath::from("EyeControls3D")),
+            &EyeControls3D::update_fields()
+                .with_position(eye.position_m)
+                .with_look_target(eye.look_target_m)
+                .with_eye_up([0.0, 0.0, 1.0]),
+        )?;
+    }
     messages.extend(
         axes_captured
             .take()
@@ -77,8 +112,9 @@ pub(crate) fn send_default_blueprint(rec: &RecordingStream, operators: &[String]
     Ok(())
 }
 
-/// The layout, and the blueprint paths of its time series views.
-fn layout(operators: &[String]) -> (Blueprint, Vec<EntityPath>) {
+/// The layout, the blueprint paths of its time series views, and that of
+/// its 3D view.
+fn layout(operators: &[String]) -> (Blueprint, Vec<EntityPath>, Option<EntityPath>) {
     let mut plots = Vec::new();
     let mut plot = |view: TimeSeriesView| -> ContainerLike {
         let view = ContainerLike::from(view);
@@ -88,6 +124,10 @@ fn layout(operators: &[String]) -> (Blueprint, Vec<EntityPath>) {
         view
     };
     let scene: ContainerLike = Spatial3DView::new("Room").with_origin(EntityPaths::WORLD).into();
+    let scene_path = match &scene {
+        ContainerLike::View(v) => Some(v.blueprint_path()),
+        _ => None,
+    };
     let notes: ContainerLike = Tabs::new([
         TextLogView::new("Events").with_origin(EntityPaths::EVENTS).into(),
         TextDocumentView::new("Legend").with_origin(EntityPaths::LEGEND).into(),
@@ -139,5 +179,5 @@ fn layout(operators: &[String]) -> (Blueprint, Vec<EntityPath>) {
     let blueprint = Blueprint::new(Horizontal::new([left, right]).with_column_shares([1.0, 1.0]))
         .with_auto_views(false)
         .with_time_panel(TimePanel::new().with_timeline(TIMELINE));
-    (blueprint, plots)
+    (blueprint, plots, scene_path)
 }

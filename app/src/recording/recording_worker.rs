@@ -83,7 +83,7 @@ impl RecordingWorker {
                 .unwrap_or_else(|| scene.name.clone()),
         )?;
         if self.options.blueprint {
-            send_default_blueprint(&self.rec, &names).context("cannot send the blueprint")?;
+            send_default_blueprint(&self.rec, &names, scene.eye()).context("cannot send the blueprint")?;
         }
         let displacement = GroundDisplacement::of(&scene.ground_motion);
         scene

@@ -9,6 +9,7 @@ use rerun::{
     SeriesLines, TextDocument, TimeColumn, ViewCoordinates,
 };
 
+use super::blueprint::Eye;
 use super::palette::{Palette, color};
 use super::{EntityPaths, RecordingOptions, TIMELINE};
 
@@ -54,6 +55,20 @@ impl StaticScene {
             walk_threshold_gal: scenario.scenario.walk_threshold_gal,
             duration_secs: scenario.duration_secs,
         }
+    }
+
+    /// Where the 3D view's eye starts: overlooking where the operators are
+    /// and go, or the whole floor when there are none.
+    pub fn eye(&self) -> Eye {
+        let mut points = self
+            .operators
+            .iter()
+            .flat_map(|o| std::iter::once(o.start_m).chain(o.route_m.iter().copied()));
+        let Some(first) = points.next() else {
+            return Eye::overlooking([0.0, 0.0], self.floor_size_m);
+        };
+        let (min, max) = points.fold((first, first), |(lo, hi), p| (lo.min(p), hi.max(p)));
+        Eye::overlooking(min.to_array(), max.to_array())
     }
 
     /// The operators' names.
