@@ -58,7 +58,7 @@ pub struct RunArgs {
     /// Length of a contact force arrow per kN, m.
     #[arg(long, value_name = "M", default_value_t = 1.0, help_heading = "Recording")]
     pub arrow_m_per_kn: f64,
-    /// LZ4-compress the --rrd recording: about 30 % smaller, a little slower.
+    /// LZ4-compress the --rrd recording: 31-45 % smaller, up to about 15 % slower.
     #[arg(long, help_heading = "Recording")]
     pub compress: bool,
     /// Recording id, to add this run to an existing recording [default: random].

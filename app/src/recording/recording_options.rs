@@ -23,11 +23,12 @@ pub struct RecordingOptions {
     /// Send the default blueprint ([`super::default_blueprint`]) and make it
     /// active. Default: true.
     pub blueprint: bool,
-    /// LZ4-compress a file or standard-output recording: about 30 % smaller,
-    /// for about a fifth more recording CPU (see BENCHMARKS.md). Default:
-    /// false, so that recording slows the run as little as possible;
-    /// `rerun rrd optimize FILE -o SMALLER` compresses a file afterwards. A
-    /// live viewer's stream is always compressed by the SDK.
+    /// LZ4-compress a file or standard-output recording: 31-45 % smaller
+    /// for up to about 15 % more wall time than uncompressed in the shipped
+    /// scenarios (see BENCHMARKS.md). Default: false, so that recording
+    /// slows the run as little as possible; `rerun rrd optimize FILE -o
+    /// SMALLER` compresses a file afterwards. A live viewer's stream is
+    /// always compressed by the SDK.
     pub compress: bool,
 }
 
