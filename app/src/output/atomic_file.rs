@@ -3,6 +3,8 @@ use std::path::{Path, PathBuf};
 
 use anyhow::Context as _;
 
+use super::TempName;
+
 /// A file written under a temporary name beside its destination and renamed
 /// into place only when complete, so a crash or a failed run never leaves a
 /// half-written file or destroys an earlier result. Dropped without
@@ -15,17 +17,9 @@ pub struct AtomicFile {
 impl AtomicFile {
     /// Starts writing `path`; its directory must exist.
     pub fn create(path: &Path) -> anyhow::Result<Self> {
-        let dir = match path.parent() {
-            Some(d) if !d.as_os_str().is_empty() => d,
-            _ => Path::new("."),
-        };
-        let name = path
-            .file_name()
-            .map(|n| n.to_string_lossy().into_owned())
-            .unwrap_or_default();
-        let prefix = format!(".{name}.");
-        let mut builder = tempfile::Builder::new();
-        builder.prefix(&prefix).suffix(".tmp");
+        let name = TempName::of(path);
+        let dir = name.dir;
+        let mut builder = name.builder();
         // Temporary files are private by default; results are ordinary files.
         #[cfg(unix)]
         {

@@ -9,7 +9,7 @@ use rerun::external::re_log_encoding::{CrateVersion, Encoder, EncodingOptions};
 use rerun::log::LogMsg;
 use rerun::sink::{LogSink, SinkFlushError};
 
-use crate::output::AtomicFile;
+use crate::output::{AtomicFile, TempName};
 
 /// The `.rrd` encoder behind a recording to a file or to standard output:
 /// a Rerun [`LogSink`] whose failures are kept and reported, not only logged.
@@ -71,10 +71,7 @@ impl RrdWriter {
     /// Starts a recording to `path`; its directory must exist. With
     /// `compress`, every message is LZ4-compressed (smaller, slower).
     pub(crate) fn file(path: &Path, compress: bool) -> anyhow::Result<Self> {
-        let dir = match path.parent() {
-            Some(d) if !d.as_os_str().is_empty() => d,
-            _ => Path::new("."),
-        };
+        let dir = TempName::of(path).dir;
         let spool = tempfile::tempfile_in(dir)
             .with_context(|| format!("cannot create a temporary file for the recording in {}", dir.display()))?;
         Self::new(
@@ -177,28 +174,18 @@ impl RrdWriter {
     #[cfg(target_os = "linux")]
     fn link_spool(spool: &File, path: &Path) -> std::io::Result<tempfile::NamedTempFile<()>> {
         use std::os::fd::AsRawFd as _;
-        let dir = match path.parent() {
-            Some(d) if !d.as_os_str().is_empty() => d,
-            _ => Path::new("."),
-        };
-        let name = path
-            .file_name()
-            .map(|n| n.to_string_lossy().into_owned())
-            .unwrap_or_default();
+        let name = TempName::of(path);
         let source = format!("/proc/self/fd/{}", spool.as_raw_fd());
-        tempfile::Builder::new()
-            .prefix(&format!(".{name}."))
-            .suffix(".tmp")
-            .make_in(dir, |temp| {
-                rustix::fs::linkat(
-                    rustix::fs::CWD,
-                    source.as_str(),
-                    rustix::fs::CWD,
-                    temp,
-                    rustix::fs::AtFlags::SYMLINK_FOLLOW,
-                )
-                .map_err(std::io::Error::from)
-            })
+        name.builder().make_in(name.dir, |temp| {
+            rustix::fs::linkat(
+                rustix::fs::CWD,
+                source.as_str(),
+                rustix::fs::CWD,
+                temp,
+                rustix::fs::AtFlags::SYMLINK_FOLLOW,
+            )
+            .map_err(std::io::Error::from)
+        })
     }
 }
 
