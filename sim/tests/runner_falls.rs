@@ -10,7 +10,9 @@
 
 mod common;
 
-use common::operator_helpers::{open_floor_scenario, paper_step, simulation, standing, step_mismatch, still};
+use common::operator_helpers::{
+    fell_events, open_floor_scenario, paper_step, simulation, standing, step_mismatch, still,
+};
 use glam::DVec3;
 use quakesway_sim::operator::{Body, OperatorMode, ParticleKind, PlaneState};
 use quakesway_sim::runner::{EventKind, FallDirection, NullSink, SimOperator};
@@ -165,26 +167,15 @@ fn a_fall_is_detected_controlled_off_and_ends_frozen_on_the_floor() {
         let lean = at_fall.geometry.position(ParticleKind::Head) - at_fall.geometry.position(ParticleKind::Foot);
         let body_frame = at_fall.state.to_body_frame(lean);
         let deg = body_frame.y.atan2(body_frame.x).to_degrees();
-        let fell_events: Vec<_> = summary
-            .events
-            .iter()
-            .filter(|e| e.operator == c.name)
-            .filter_map(|e| match e.kind {
-                EventKind::Fell {
-                    direction,
-                    direction_deg,
-                } => Some((e.secs, direction, direction_deg)),
-                _ => None,
-            })
-            .collect();
-        assert_eq!(fell_events.len(), 1);
-        assert_eq!(fell_events[0].0, fall as f64 * dt);
-        assert_eq!(fell_events[0].1, c.direction);
+        let fells = fell_events(&summary, c.name);
+        assert_eq!(fells.len(), 1);
+        assert_eq!(fells[0].0, fall as f64 * dt);
+        assert_eq!(fells[0].1, c.direction);
         assert!(
-            (fell_events[0].2 - deg).abs() < 1e-9,
+            (fells[0].2 - deg).abs() < 1e-9,
             "{}: direction {} vs {deg}",
             c.name,
-            fell_events[0].2
+            fells[0].2
         );
 
         // Down: the first step that starts with the head or hip in the floor.

@@ -9,27 +9,19 @@
 mod common;
 
 use common::operator_helpers::{
-    growth_rate, largest_real_eigenvalue, open_floor_scenario, passive_body, scratch_dir, simulation, standing,
+    growth_rate, largest_real_eigenvalue, open_floor_scenario, passive_body, record, scratch_dir, simulation, standing,
     state_bits, still, walker, write_csv,
 };
 use quakesway_sim::control::LinearPlane;
 use quakesway_sim::operator::{Body, OperatorMode, Plane, PlaneCoefficients, PlaneState};
 use quakesway_sim::runner::{NullSink, Simulation};
-use quakesway_sim::scenario::{GroundMotionSource, GroundMotionSpec, Scaling, Scenario};
+use quakesway_sim::scenario::{GroundMotionSpec, Scaling, Scenario};
 
 const LEAN: f64 = 1e-14;
 
 fn csv_motion(name: &str, rows_gal: &[[f64; 3]]) -> GroundMotionSpec {
     let file = write_csv(&scratch_dir(name), "vertical.csv", 0.01, rows_gal);
-    GroundMotionSpec {
-        source: GroundMotionSource::Record {
-            files: vec![file],
-            format: None,
-        },
-        scale: Scaling::None,
-        axis_rotation_deg: 0.0,
-        window_secs: None,
-    }
+    record(vec![file], Scaling::None)
 }
 
 /// Two passive operators: one leaning back (sagittal, τp idle), one left.

@@ -8,7 +8,9 @@
 
 mod common;
 
-use common::operator_helpers::{el_centro_files, knet_files, open_floor_scenario, record, simulation, standing};
+use common::operator_helpers::{
+    el_centro_files, fell_events, knet_files, open_floor_scenario, record, simulation, standing,
+};
 use quakesway_sim::operator::Body;
 use quakesway_sim::runner::{EventKind, NullSink, Summary};
 use quakesway_sim::scenario::Scaling;
@@ -91,18 +93,7 @@ fn assert_falls(record_name: &str, files: Vec<String>, intensity: f64) {
             "fell at {secs} s, before the floor reached 60 gal at {trigger} s"
         );
         let direction = op.fall_direction.expect("fall direction");
-        let fell: Vec<_> = s
-            .events
-            .iter()
-            .filter(|e| e.operator == op.name)
-            .filter_map(|e| match e.kind {
-                EventKind::Fell {
-                    direction,
-                    direction_deg,
-                } => Some((e.secs, direction, direction_deg)),
-                _ => None,
-            })
-            .collect();
+        let fell = fell_events(&s, &op.name);
         assert_eq!(fell.len(), 1, "{}: one fell event, got {fell:?}", op.name);
         assert_eq!(fell[0].0, secs);
         assert_eq!(fell[0].1, direction);

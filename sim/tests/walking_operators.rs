@@ -18,8 +18,7 @@ use glam::DVec2;
 use quakesway_sim::operator::OperatorMode;
 use quakesway_sim::runner::{EventKind, NullSink, SimOperator, Simulation, Summary};
 use quakesway_sim::scenario::{
-    Furniture, FurnitureKind, GroundMotionSource, GroundMotionSpec, Layout, LayoutSource, OperatorSpec, Scaling,
-    Scenario,
+    Furniture, FurnitureKind, GroundMotionSpec, Layout, LayoutSource, OperatorSpec, Scaling, Scenario,
 };
 
 /// A 100 Hz record: still, then at 1.00 s a sample whose composite is 59.1 gal
@@ -32,15 +31,7 @@ fn trigger_record(name: &str) -> GroundMotionSpec {
     rows.push([41.0, 40.0, 20.0]);
     rows.extend(vec![[0.0; 3]; 200]);
     let file = write_csv(&scratch_dir(name), "trigger.csv", 0.01, &rows);
-    GroundMotionSpec {
-        source: GroundMotionSource::Record {
-            files: vec![file],
-            format: None,
-        },
-        scale: Scaling::None,
-        axis_rotation_deg: 0.0,
-        window_secs: None,
-    }
+    record(vec![file], Scaling::None)
 }
 
 /// The first step (start time `k dt`) at or after `due`.

@@ -13,7 +13,7 @@ use std::sync::Arc;
 use glam::{DVec2, DVec3};
 use nalgebra::{Matrix3, SMatrix, Vector3};
 use quakesway_sim::operator::{Body, OperatorState, Plane, PlaneControl, PlaneParams, PlaneState};
-use quakesway_sim::runner::{NullSink, Simulation};
+use quakesway_sim::runner::{EventKind, FallDirection, NullSink, Simulation, Summary};
 use quakesway_sim::scenario::{
     GroundMotionSource, GroundMotionSpec, Layout, LayoutSource, OperatorSpec, ResolvedScenario, Scaling, Scenario,
 };
@@ -516,4 +516,21 @@ pub fn growth_rate(samples: &[(f64, f64)], lo: f64, hi: f64) -> f64 {
 /// The mean growth rate of `|x(t)|` over `[ta, tb]`.
 pub fn growth_between(samples: &[(f64, f64)], ta: f64, tb: f64) -> f64 {
     (ln_abs_at(samples, tb) - ln_abs_at(samples, ta)) / (tb - ta)
+}
+
+/// The `fell` events of operator `name`: time (s), direction, and direction
+/// in degrees.
+pub fn fell_events(summary: &Summary, name: &str) -> Vec<(f64, FallDirection, f64)> {
+    summary
+        .events
+        .iter()
+        .filter(|e| e.operator == name)
+        .filter_map(|e| match e.kind {
+            EventKind::Fell {
+                direction,
+                direction_deg,
+            } => Some((e.secs, direction, direction_deg)),
+            _ => None,
+        })
+        .collect()
 }
