@@ -261,6 +261,7 @@ fn check_one_step(forces: [DVec3; 3], vertical_motion: bool, seed: u64) {
             formulation: ContactFormulation::VirtualWork,
             // `paper_step` is the paper's equations: the horizontal form.
             kinetic_energy: KineticEnergy::Horizontal,
+            coarse: None,
         };
         let geometry = ParticleGeometry::new(&body, &s);
         let q = geometry.virtual_work(&forces);

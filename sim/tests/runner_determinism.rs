@@ -88,6 +88,24 @@ fn the_same_scenario_twice_gives_identical_results() {
 /// this compares the serial and the parallel path as well.
 #[test]
 fn a_crowd_gives_identical_results_on_one_and_two_threads() {
+    crowd_on_one_and_two_threads(None);
+}
+
+/// Step control (docs/step-control.md) chooses each operator's step from the
+/// state alone, so it too is the same on any thread count.
+#[test]
+fn a_crowd_under_step_control_gives_identical_results_on_one_and_two_threads() {
+    let summary = crowd_on_one_and_two_threads(Some(Scenario::RECOMMENDED_COARSE_DT_SECS));
+    // Some operators took coarse steps, or this was the fixed step again.
+    let fixed_work = summary.steps * summary.operators.len() as u64;
+    eprintln!(
+        "operator-steps: {} of the fixed step's {fixed_work}",
+        summary.operator_steps
+    );
+    assert!(summary.operator_steps < fixed_work);
+}
+
+fn crowd_on_one_and_two_threads(coarse_dt_secs: Option<f64>) -> Summary {
     // A square of operators 0.33 m apart (hips touch at 0.32 m), walking
     // towards the middle on a strongly shaking floor.
     let side = (Simulation::PARALLEL_MIN_OPERATORS as f64).sqrt().ceil() as usize;
@@ -108,11 +126,13 @@ fn a_crowd_gives_identical_results_on_one_and_two_threads() {
     assert!(operators.len() >= Simulation::PARALLEL_MIN_OPERATORS);
     let mut motion = record(el_centro_files(), Scaling::JmaIntensity(6.0));
     motion.window_secs = Some([0.0, 2.0]);
-    let scenario = Arc::new(resolve(Scenario::new(
+    let mut scenario = Scenario::new(
         LayoutSource::Inline(Layout::open_floor([12.0, 12.0])),
         operators,
         motion,
-    )));
+    );
+    scenario.coarse_dt_secs = coarse_dt_secs;
+    let scenario = Arc::new(resolve(scenario));
     let (d1, json1, summary) = run(&scenario, Some(1));
     let (d2, json2, _) = run(&scenario, Some(2));
     if let Some(step) = first_difference(&d1, &d2) {
@@ -137,4 +157,5 @@ fn a_crowd_gives_identical_results_on_one_and_two_threads() {
     );
     assert!(walking > 0, "nobody walked");
     assert!(contacts > 0, "the crowd never touched: the contact path did not run");
+    summary
 }

@@ -56,6 +56,7 @@ pub struct ContactSet {
     obstacle_candidates: Vec<(ParticleId, u32)>,
     listed_at_m: Vec<[DVec3; 3]>,
     records: Vec<ContactRecord>,
+    previous: Vec<ContactRecord>,
     touches: Vec<Touch>,
     scratch: Vec<usize>,
 }
@@ -76,6 +77,7 @@ impl ContactSet {
             obstacle_candidates: Vec::new(),
             listed_at_m: Vec::new(),
             records: Vec::new(),
+            previous: Vec::new(),
             touches: Vec::new(),
             scratch: Vec::new(),
         }
@@ -96,6 +98,22 @@ impl ContactSet {
         dt_secs: f64,
         out: &mut ContactForces,
     ) {
+        self.step_among(bodies, None, obstacles, time_secs, dt_secs, out);
+    }
+
+    /// [`Self::step`] for the operators in `participants` only (all when
+    /// `None`): a contact is looked for only between two participants, or
+    /// between a participant and an obstacle or the floor. Step control
+    /// leaves out the operators that nothing can touch (docs/step-control.md).
+    pub fn step_among(
+        &mut self,
+        bodies: &[ContactBody],
+        participants: Option<&[bool]>,
+        obstacles: &ObstacleSet,
+        time_secs: f64,
+        dt_secs: f64,
+        out: &mut ContactForces,
+    ) {
         out.body_n.clear();
         out.body_n.resize(bodies.len(), [DVec3::ZERO; 3]);
         out.floor_n.clear();
@@ -107,12 +125,14 @@ impl ContactSet {
         if self.lists_are_stale(bodies) {
             self.rebuild_lists(bodies, obstacles);
         }
-        self.detect(bodies, obstacles);
+        self.detect(bodies, participants, obstacles);
 
-        let mut previous = std::mem::take(&mut self.records);
-        previous.sort_unstable_by_key(|r| r.key);
-        let mut old = previous.iter().peekable();
-        let mut records = Vec::with_capacity(self.touches.len());
+        // Two buffers swapped each step: no allocation once they have grown.
+        std::mem::swap(&mut self.previous, &mut self.records);
+        self.previous.sort_unstable_by_key(|r| r.key);
+        let mut records = std::mem::take(&mut self.records);
+        records.clear();
+        let mut old = self.previous.iter().peekable();
         for touch in &self.touches {
             while let Some(r) = old.next_if(|r| r.key < touch.key) {
                 out.events.push(ended(r, time_secs));
@@ -186,11 +206,74 @@ impl ContactSet {
         self.records = records;
     }
 
+    /// Marks in `near` every operator that could touch another body or an
+    /// obstacle before its particles have moved `reach_m` each: a gap between
+    /// two spheres below the sum of their reaches, or between a sphere and an
+    /// obstacle below its reach (step control, docs/step-control.md). Floor
+    /// contacts are left to the caller: only falling bodies have them.
+    ///
+    /// The neighbour lists hold every pair that was within the skin when they
+    /// were made; they are made again first if the particles have moved too
+    /// far since for that to cover the reaches. Reaches beyond the skin mark
+    /// everyone.
+    pub fn mark_near(
+        &mut self,
+        bodies: &[ContactBody],
+        obstacles: &ObstacleSet,
+        reach_m: &[[f64; 3]],
+        near: &mut [bool],
+    ) {
+        let most = reach_m.iter().flatten().fold(0.0_f64, |m, &r| m.max(r));
+        // An unlisted pair is at least `skin − 2·moved` apart beyond touching,
+        // and must be at least two reaches apart: moved ≤ skin/2 − reach.
+        // Past 0.4 skin that would mean making the lists again every time.
+        if !(most < 0.4 * self.skin_m) {
+            near.iter_mut().for_each(|n| *n = true);
+            return;
+        }
+        if self.moved_beyond(bodies, 0.5 * self.skin_m - most) {
+            self.rebuild_lists(bodies, obstacles);
+        }
+        for &(a, b) in &self.pairs {
+            let (ia, ib) = (a.operator as usize, b.operator as usize);
+            let (body_a, body_b) = (&bodies[ia], &bodies[ib]);
+            if body_a.posture == Posture::Down && body_b.posture == Posture::Down {
+                continue;
+            }
+            let (ka, kb) = (a.kind.index(), b.kind.index());
+            let limit = body_a.radius_m[ka] + body_b.radius_m[kb] + reach_m[ia][ka] + reach_m[ib][kb];
+            if body_a.position_m[ka].distance_squared(body_b.position_m[kb]) < limit * limit {
+                near[ia] = true;
+                near[ib] = true;
+            }
+        }
+        for &(a, obstacle) in &self.obstacle_candidates {
+            let (i, k) = (a.operator as usize, a.kind.index());
+            if near[i] {
+                continue;
+            }
+            let body = &bodies[i];
+            let grown = body.radius_m[k] + reach_m[i][k];
+            if obstacles
+                .sphere_contact(obstacle as usize, body.position_m[k], grown)
+                .is_some()
+            {
+                near[i] = true;
+            }
+        }
+    }
+
     fn lists_are_stale(&self, bodies: &[ContactBody]) -> bool {
+        self.moved_beyond(bodies, 0.5 * self.skin_m)
+    }
+
+    /// Whether any particle has moved more than `limit_m` since the lists
+    /// were made (or the bodies are not those listed).
+    fn moved_beyond(&self, bodies: &[ContactBody], limit_m: f64) -> bool {
         if self.listed_at_m.len() != bodies.len() {
             return true;
         }
-        let limit = (0.5 * self.skin_m) * (0.5 * self.skin_m);
+        let limit = limit_m * limit_m;
         bodies.iter().zip(&self.listed_at_m).any(|(body, listed)| {
             body.position_m
                 .iter()
@@ -224,10 +307,14 @@ impl ContactSet {
         self.listed_at_m.extend(bodies.iter().map(|b| b.position_m));
     }
 
-    fn detect(&mut self, bodies: &[ContactBody], obstacles: &ObstacleSet) {
+    fn detect(&mut self, bodies: &[ContactBody], participants: Option<&[bool]>, obstacles: &ObstacleSet) {
         self.touches.clear();
         let p = &self.params;
+        let takes_part = |op: u32| participants.is_none_or(|m| m[op as usize]);
         for &(a, b) in &self.pairs {
+            if !(takes_part(a.operator) && takes_part(b.operator)) {
+                continue;
+            }
             let (body_a, body_b) = (&bodies[a.operator as usize], &bodies[b.operator as usize]);
             // Two bodies at rest on the floor are two fixed obstacles: neither
             // can move, and their infinite masses would make the dashpot
@@ -273,6 +360,9 @@ impl ContactSet {
             });
         }
         for &(a, obstacle) in &self.obstacle_candidates {
+            if !takes_part(a.operator) {
+                continue;
+            }
             let body = &bodies[a.operator as usize];
             let k = a.kind.index();
             let Some(c) = obstacles.sphere_contact(obstacle as usize, body.position_m[k], body.radius_m[k]) else {
@@ -300,7 +390,7 @@ impl ContactSet {
             });
         }
         for (op, body) in bodies.iter().enumerate() {
-            if body.posture != Posture::Falling {
+            if body.posture != Posture::Falling || !takes_part(op as u32) {
                 continue;
             }
             // The feet stand on the floor by construction (MODEL.md §3.4).

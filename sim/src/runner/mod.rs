@@ -8,6 +8,7 @@ mod metric_observer;
 mod run_tracker;
 mod sim_operator;
 mod simulation;
+mod step_control;
 mod summary;
 
 pub use event::{Event, EventKind, FallDirection};
@@ -16,6 +17,6 @@ pub use frame_sink::{FrameSink, NullSink, TeeSink};
 pub use injury_observer::InjuryObserver;
 pub use metric_observer::{MetricObserver, ObservedStep};
 pub(crate) use run_tracker::RunTracker;
-pub use sim_operator::{SimOperator, StepContext, StepEvents};
+pub use sim_operator::{CoarseStep, SimOperator, StepContext, StepEvents};
 pub use simulation::Simulation;
 pub use summary::{ForcePeak, GroundMotionSummary, ObstacleHit, OperatorSummary, ParticlePeaks, Summary, WorstContact};

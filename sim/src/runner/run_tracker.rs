@@ -250,7 +250,14 @@ impl RunTracker {
         self.events.push(event);
     }
 
-    pub(crate) fn summary(&self, scenario: &ResolvedScenario, steps: u64, time_secs: f64, cancelled: bool) -> Summary {
+    pub(crate) fn summary(
+        &self,
+        scenario: &ResolvedScenario,
+        steps: u64,
+        operator_steps: u64,
+        time_secs: f64,
+        cancelled: bool,
+    ) -> Summary {
         let motion = &scenario.ground_motion;
         let intensity = motion.jma_intensity();
         let mut events = self.events.clone();
@@ -259,8 +266,10 @@ impl RunTracker {
         Summary {
             scenario: scenario.name.clone(),
             dt_secs: scenario.scenario.dt_secs,
+            coarse_dt_secs: scenario.scenario.coarse_dt_secs,
             duration_secs: time_secs,
             steps,
+            operator_steps,
             cancelled,
             contact_formulation: match scenario.scenario.contact_formulation {
                 crate::operator::ContactFormulation::VirtualWork => "virtual-work".to_owned(),

@@ -4,11 +4,14 @@ use crate::contact::{ContactBody, Posture};
 use crate::control::{ControlError, ControlOutput, PlaneController};
 use crate::operator::{
     Body, ContactFormulation, KineticEnergy, OperatorMode, OperatorState, OperatorTrig, ParticleGeometry, ParticleKind,
-    ParticleKinematics, Plane, PlaneCoefficients, PlaneForces, plane_accelerations_with_trig,
+    ParticleKinematics, Plane, PlaneCoefficients,
 };
 use crate::runner::FallDirection;
+use crate::runner::step_control::StepControl;
 use crate::scenario::ResolvedOperator;
 use crate::walking::{RouteFollower, RouteReference};
+
+mod integrator;
 
 /// What the floor and the scenario impose on every operator in one step.
 #[derive(Clone, Copy, Debug)]
@@ -27,6 +30,19 @@ pub struct StepContext {
     pub formulation: ContactFormulation,
     /// Which kinetic energy the equations come from (MODEL.md §2.1).
     pub kinetic_energy: KineticEnergy,
+    /// A coarse step of step control (docs/step-control.md), taken by Heun's
+    /// method; `None` for a contact step, by semi-implicit Euler.
+    pub coarse: Option<CoarseStep>,
+}
+
+/// What a coarse step of step control needs beyond a contact step's context.
+#[derive(Clone, Copy, Debug)]
+pub struct CoarseStep {
+    /// Floor acceleration at the end of the step, m/s², floor frame.
+    pub floor_end_m_s2: DVec3,
+    /// How many contact steps it stands for: the route is followed at the
+    /// contact step, so the reference is where the fixed step puts it.
+    pub contact_steps: u32,
 }
 
 /// What happened to one operator in one step.
@@ -77,6 +93,9 @@ pub struct SimOperator {
     route: RouteFollower,
     reaction_delay_secs: f64,
     landing: Option<Landing>,
+    /// Whether the last step was a coarse one: its velocities are then at
+    /// the step's end, not half a contact step before it (docs/step-control.md).
+    after_coarse_step: bool,
 }
 
 impl SimOperator {
@@ -132,6 +151,7 @@ impl SimOperator {
             route,
             reaction_delay_secs: spec.reaction_delay_secs,
             landing: None,
+            after_coarse_step: false,
         }
     }
 
@@ -208,15 +228,36 @@ impl SimOperator {
             }
             OperatorMode::Walking => {}
         }
-        self.integrate(ctx, forces_n);
-        let dt = ctx.dt_secs;
+        let (route_steps, dt) = match ctx.coarse {
+            Some(coarse) => {
+                let steps = coarse.contact_steps.max(1);
+                let contact_dt = ctx.dt_secs / f64::from(steps);
+                if !self.after_coarse_step {
+                    self.shift_velocities(ctx, 0.5 * contact_dt);
+                }
+                self.integrate_coarse(ctx, coarse.floor_end_m_s2);
+                self.after_coarse_step = true;
+                (steps, contact_dt)
+            }
+            None => {
+                if self.after_coarse_step {
+                    self.shift_velocities(ctx, -0.5 * ctx.dt_secs);
+                    self.after_coarse_step = false;
+                }
+                self.integrate(ctx, forces_n);
+                (1, ctx.dt_secs)
+            }
+        };
         if self.state.mode == OperatorMode::Walking {
-            self.reference = self.route.advance(dt, self.state.cop_m, self.body.sagittal.step_out_m);
-            if let Some(target) = self.route.heading_target_rad() {
-                let max_turn = self.body.max_turn_rate_deg_per_s.to_radians() * dt;
-                let error = (target - self.state.heading_rad + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU)
-                    - std::f64::consts::PI;
-                self.state.heading_rad += error.clamp(-max_turn, max_turn);
+            for _ in 0..route_steps {
+                self.reference = self.route.advance(dt, self.state.cop_m, self.body.sagittal.step_out_m);
+                if let Some(target) = self.route.heading_target_rad() {
+                    let max_turn = self.body.max_turn_rate_deg_per_s.to_radians() * dt;
+                    let error = (target - self.state.heading_rad + std::f64::consts::PI)
+                        .rem_euclid(std::f64::consts::TAU)
+                        - std::f64::consts::PI;
+                    self.state.heading_rad += error.clamp(-max_turn, max_turn);
+                }
             }
             if self.route.arrived() && self.state.cop_m.distance(self.route.goal_m()) < Self::GOAL_TOLERANCE_M {
                 self.state.mode = OperatorMode::Standing;
@@ -259,6 +300,59 @@ impl SimOperator {
         (held || timed_out).then_some(landing.first_particle)
     }
 
+    /// Step control (docs/step-control.md): whether, within `horizon_secs`
+    /// of `time_secs`, this operator could set off or reach its goal, or
+    /// lean into the part of a fall whose outcome hangs on the state, so that
+    /// it must take the contact step to keep the event's time and outcome.
+    /// Rates are taken as growing by [`StepControl::SPEED_SAFETY`] at most.
+    pub(crate) fn near_event(&self, time_secs: f64, horizon_secs: f64, walk_trigger_secs: Option<f64>) -> bool {
+        let h = horizon_secs;
+        let grow = StepControl::SPEED_SAFETY * h;
+        let sets_off = self.state.mode == OperatorMode::Standing
+            && self.route.has_route()
+            && !self.route.arrived()
+            && walk_trigger_secs
+                .map(|t| t + self.reaction_delay_secs)
+                .is_some_and(|due| due > time_secs && due < time_secs + h);
+        let arrives = self.state.mode == OperatorMode::Walking
+            && self.state.cop_m.distance(self.route.goal_m())
+                < Self::GOAL_TOLERANCE_M + grow * self.state.cop_velocity_m_s.length() + StepControl::DISTANCE_MARGIN_M;
+        // MODEL.md §3.4's fall angle, watched from a fraction of it on, and
+        // its head height, reached within the horizon.
+        let limit =
+            StepControl::FALL_WATCH_FRACTION * self.body.fall_angle_deg.to_radians() - StepControl::ANGLE_MARGIN_RAD;
+        let tilts = [self.state.sagittal, self.state.frontal].iter().any(|p| {
+            p.theta1_rad.abs() + grow * p.theta1_rate_rad_s.abs() > limit
+                || p.theta2_rad.abs() + grow * p.theta2_rate_rad_s.abs() > limit
+        });
+        // MODEL.md §3.3: the cart force is cut off the moment the CoP leads
+        // its reference by the step-out limit. Heun's method would smear that
+        // switch over a whole coarse step.
+        let steps_out = [
+            (self.trig.forward, &self.body.sagittal),
+            (self.trig.left(), &self.body.frontal),
+        ]
+        .iter()
+        .any(|(e, params)| {
+            let lead = (self.state.cop_m - self.reference.position_m).dot(*e);
+            let lead_rate = (self.state.cop_velocity_m_s - self.reference.velocity_m_s).dot(*e);
+            lead.abs() + grow * lead_rate.abs() + StepControl::DISTANCE_MARGIN_M > params.step_out_m
+        });
+        let saturates = [&self.body.sagittal, &self.body.frontal]
+            .iter()
+            .zip(&self.control)
+            .any(|(p, c)| {
+                c.cart_force_n.abs() > StepControl::SATURATION_WATCH_FRACTION * p.max_cart_force_n
+                    || c.hip_torque_n_m.abs() > StepControl::SATURATION_WATCH_FRACTION * p.max_hip_torque_n_m
+                    || c.wf == 0.0
+            });
+        let head_z = self.geometry.position(ParticleKind::Head).z;
+        let head_vz = self.geometry.velocity_m_s[ParticleKind::Head.index()].z;
+        let lowest = head_z - grow * head_vz.abs() - StepControl::DISTANCE_MARGIN_M;
+        let sinks = !(lowest >= self.body.fall_head_height_fraction * self.body.standing_head_height_m());
+        sets_off || arrives || tilts || steps_out || saturates || sinks
+    }
+
     /// MODEL.md §3.4: past the fall angle in either plane, or the head below
     /// its fraction of standing height.
     fn has_fallen(&self) -> bool {
@@ -270,86 +364,5 @@ impl SimOperator {
         // NaN must count as fallen rather than upright.
         let low = !(head_z >= self.body.fall_head_height_fraction * self.body.standing_head_height_m());
         tilted || low
-    }
-
-    /// One semi-implicit Euler step of both planes (MODEL.md §2.1-2.3, §6).
-    fn integrate(&mut self, ctx: &StepContext, forces_n: &[DVec3; 3]) {
-        // Most steps have no contact, and then no need of the Jacobian.
-        let generalised = if forces_n.iter().all(|f| *f == DVec3::ZERO) {
-            [[0.0; 3]; 2]
-        } else {
-            let geometry = ParticleGeometry::with_trig(&self.body, &self.state, &self.trig);
-            ctx.formulation
-                .generalised_forces(&self.body, &self.state, &geometry, forces_n)
-        };
-        let gravity = if ctx.vertical_motion {
-            self.body.gravity_m_s2 + ctx.floor_m_s2.z
-        } else {
-            self.body.gravity_m_s2
-        };
-        let controlled = self.state.mode.is_controlled();
-        let mut cop_acceleration = DVec2::ZERO;
-        let mut angular = [[0.0; 2]; 2];
-        for plane in Plane::ALL {
-            let i = plane.index();
-            let e = match plane {
-                Plane::Sagittal => self.trig.forward,
-                Plane::Frontal => self.trig.left(),
-            };
-            let xi = self.state.cop_m.dot(e);
-            let xi_dot = self.state.cop_velocity_m_s.dot(e);
-            let ps = *self.state.plane(plane);
-            let control = if controlled {
-                let x = [
-                    xi,
-                    ps.theta1_rad,
-                    ps.theta2_rad,
-                    xi_dot,
-                    ps.theta1_rate_rad_s,
-                    ps.theta2_rate_rad_s,
-                ];
-                let r = [
-                    self.reference.position_m.dot(e),
-                    0.0,
-                    0.0,
-                    self.reference.velocity_m_s.dot(e),
-                    0.0,
-                    0.0,
-                ];
-                self.controllers[i].control(&x, &r)
-            } else {
-                ControlOutput::default()
-            };
-            self.control[i] = control;
-            let plane_forces = PlaneForces {
-                cart_force_n: control.cart_force_n,
-                hip_torque_n_m: control.hip_torque_n_m,
-                generalised: generalised[i],
-            };
-            let floor = ctx.floor_m_s2.x * e.x + ctx.floor_m_s2.y * e.y;
-            let a = plane_accelerations_with_trig(
-                &self.coefficients[i],
-                ctx.kinetic_energy,
-                &ps,
-                &self.trig.planes[i],
-                xi_dot,
-                floor,
-                gravity,
-                &plane_forces,
-            );
-            cop_acceleration += e * a.xi_m_s2;
-            angular[i] = [a.theta1_rad_s2, a.theta2_rad_s2];
-        }
-        let dt = ctx.dt_secs;
-        self.state.cop_velocity_m_s += cop_acceleration * dt;
-        self.state.cop_m += self.state.cop_velocity_m_s * dt;
-        for plane in Plane::ALL {
-            let [a1, a2] = angular[plane.index()];
-            let p = self.state.plane_mut(plane);
-            p.theta1_rate_rad_s += a1 * dt;
-            p.theta2_rate_rad_s += a2 * dt;
-            p.theta1_rad += p.theta1_rate_rad_s * dt;
-            p.theta2_rad += p.theta2_rate_rad_s * dt;
-        }
     }
 }

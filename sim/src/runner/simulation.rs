@@ -3,7 +3,8 @@ use std::sync::Arc;
 use glam::DVec3;
 use rayon::prelude::*;
 
-use super::sim_operator::{StepContext, StepEvents};
+use super::sim_operator::{CoarseStep, StepContext, StepEvents};
+use super::step_control::{OperatorStep, StepControl};
 use super::{
     Frame, FrameSink, InjuryObserver, MetricObserver, ObservedStep, OperatorFrame, RunTracker, SimOperator, Summary,
 };
@@ -14,12 +15,17 @@ use crate::operator::ParticleKind;
 use crate::scenario::ResolvedScenario;
 
 /// A running scenario: every operator, the contacts between them and the
-/// floor's motion, advanced one fixed step at a time (MODEL.md §6).
+/// floor's motion, advanced by semi-implicit Euler (MODEL.md §6).
 ///
 /// Each step evaluates the contacts with the state they act on, then
-/// advances every operator by semi-implicit Euler. Operators are advanced in
-/// parallel when there are many; each one's arithmetic is independent of the
-/// others and of the thread count, so results are identical bit for bit.
+/// advances the operators. With the fixed step every operator takes
+/// `dt_secs` every step. With step control (`coarse_dt_secs`,
+/// docs/step-control.md) the operators that nothing can touch take one
+/// coarse step per window and the rest take `dt_secs` through it.
+///
+/// Operators are advanced in parallel when there are many; each one's
+/// arithmetic is independent of the others and of the thread count, so
+/// results are identical bit for bit.
 pub struct Simulation {
     scenario: Arc<ResolvedScenario>,
     operators: Vec<SimOperator>,
@@ -35,6 +41,9 @@ pub struct Simulation {
     frame: Frame,
     step_events: Vec<StepEvents>,
     floor_touches: Vec<Option<ParticleKind>>,
+    control: StepControl,
+    operator_steps: u64,
+    at_rest: usize,
     pool: Option<Arc<rayon::ThreadPool>>,
 }
 
@@ -63,6 +72,17 @@ impl Simulation {
         let dt = scenario.scenario.dt_secs;
         let steps_total = (scenario.duration_secs / dt).round() as u64;
         let steps_per_frame = ((1.0 / (scenario.scenario.output_rate_hz * dt)).round() as u64).max(1);
+        // The scenario check makes both whole numbers; a window never spans
+        // an output frame.
+        let steps_per_coarse = scenario
+            .scenario
+            .coarse_dt_secs
+            .map_or(1, |c| ((c / dt).round() as u64).max(1));
+        let steps_per_coarse = if steps_per_frame.is_multiple_of(steps_per_coarse) {
+            steps_per_coarse
+        } else {
+            1
+        };
         let bodies = operators.iter().map(SimOperator::contact_body).collect();
         let tracker = RunTracker::new(&scenario, &operators);
         let injury = InjuryObserver::new(scenario.scenario.injury.clone(), &operators, &scenario.obstacles);
@@ -72,6 +92,9 @@ impl Simulation {
             obstacles: scenario.obstacles.clone(),
             step_events: vec![StepEvents::default(); operators.len()],
             floor_touches: Vec::new(),
+            control: StepControl::new(operators.len(), steps_per_coarse),
+            operator_steps: 0,
+            at_rest: 0,
             pool: None,
             scenario,
             operators,
@@ -133,18 +156,29 @@ impl Simulation {
         &self.forces
     }
 
-    /// Advances by one step, feeding `sink`.
+    /// Advances by one contact step, or by a whole coarse step when every
+    /// operator takes it (docs/step-control.md), feeding `sink`.
     pub fn step(&mut self, sink: &mut dyn FrameSink) {
         if self.step == 0 {
             sink.begin(&self.scenario);
         }
         let dt = self.scenario.scenario.dt_secs;
         let time_secs = self.time_secs();
+        let fixed = self.control.is_fixed();
+        let window_start = self.control.is_window_start(self.step);
         for (body, op) in self.bodies.iter_mut().zip(&self.operators) {
             *body = op.contact_body();
         }
-        self.contacts
-            .step(&self.bodies, &self.obstacles, time_secs, dt, &mut self.forces);
+        // Inside a window only the operators at the contact step can touch.
+        let participants = (!window_start).then(|| self.control.participants());
+        self.contacts.step_among(
+            &self.bodies,
+            participants,
+            &self.obstacles,
+            time_secs,
+            dt,
+            &mut self.forces,
+        );
         self.tracker
             .contacts(&self.operators, &self.forces, &self.obstacles, time_secs, sink);
         let on_output_rate = self.step.is_multiple_of(self.steps_per_frame);
@@ -156,7 +190,21 @@ impl Simulation {
             return;
         }
 
-        let ctx = StepContext {
+        let window_steps = self.control.steps_per_coarse().min(self.steps_total - self.step);
+        if !fixed && window_start {
+            self.control.choose(
+                &self.operators,
+                &self.bodies,
+                &mut self.contacts,
+                &self.obstacles,
+                time_secs,
+                window_steps as f64 * dt,
+                self.scenario.walk_trigger_secs,
+            );
+        }
+        // A window nobody needs the contact step in is one step for all.
+        let jump = !fixed && window_start && self.control.fine_count() == 0;
+        let fine_ctx = StepContext {
             time_secs,
             dt_secs: dt,
             floor_m_s2: self.scenario.ground_motion.acceleration_at(time_secs),
@@ -164,10 +212,20 @@ impl Simulation {
             walk_trigger_secs: self.scenario.walk_trigger_secs,
             formulation: self.scenario.scenario.contact_formulation,
             kinetic_energy: self.scenario.scenario.kinetic_energy,
+            coarse: None,
+        };
+        let coarse_end_secs = (self.step + window_steps) as f64 * dt;
+        let coarse_ctx = StepContext {
+            dt_secs: window_steps as f64 * dt,
+            coarse: (!fixed && window_start).then(|| CoarseStep {
+                floor_end_m_s2: self.scenario.ground_motion.acceleration_at(coarse_end_secs),
+                contact_steps: window_steps as u32,
+            }),
+            ..fine_ctx
         };
         let observed = ObservedStep {
             time_secs,
-            dt_secs: dt,
+            dt_secs: if jump { coarse_ctx.dt_secs } else { dt },
             operators: &self.operators,
             forces: &self.forces,
         };
@@ -181,17 +239,57 @@ impl Simulation {
                 self.floor_touches[p.operator as usize].get_or_insert(p.kind);
             }
         }
+        let advancing = if window_start {
+            self.operators.len() - self.at_rest
+        } else {
+            self.control.fine_count()
+        };
+        self.operator_steps += advancing as u64;
+        self.advance_operators(&fine_ctx, &coarse_ctx, advancing);
+        let start = self.step;
+        self.step += if jump { window_steps } else { 1 };
+        let after = self.time_secs();
+        let after_coarse = (start + window_steps) as f64 * dt;
+        for (i, events) in self.step_events.iter().enumerate() {
+            if *events != StepEvents::default() {
+                let end = match self.control.plan()[i] {
+                    OperatorStep::Coarse => after_coarse,
+                    OperatorStep::Fine | OperatorStep::Skip => after,
+                };
+                self.at_rest += usize::from(events.down.is_some());
+                // Walking starts and floor touches happen at the start of the
+                // step, the rest at its end.
+                self.tracker.operator_events(i, events, time_secs, end, sink);
+            }
+        }
+        self.tracker.after_step(&self.operators, after);
+        if !fixed && window_start {
+            self.control.plan_inside_window();
+        }
+    }
+
+    /// Advances every operator as the step control's plan says.
+    fn advance_operators(&mut self, fine_ctx: &StepContext, coarse_ctx: &StepContext, advancing: usize) {
         let forces = &self.forces;
         let touches = &self.floor_touches;
+        let plan = self.control.plan();
         let advance = |(i, (op, events)): (usize, (&mut SimOperator, &mut StepEvents))| {
-            *events = op.advance(&ctx, &forces.applied_n[i], touches[i]);
+            let ctx = match plan[i] {
+                OperatorStep::Skip => {
+                    *events = StepEvents::default();
+                    return;
+                }
+                OperatorStep::Fine => fine_ctx,
+                OperatorStep::Coarse => coarse_ctx,
+            };
+            *events = op.advance(ctx, &forces.applied_n[i], touches[i]);
         };
         // A one-thread pool would only add a hand-over per step.
         let threads = self
             .pool
             .as_ref()
             .map_or_else(rayon::current_num_threads, |p| p.current_num_threads());
-        if self.operators.len() >= Self::PARALLEL_MIN_OPERATORS && threads > 1 {
+        if advancing >= Self::PARALLEL_MIN_OPERATORS && threads > 1 {
             let operators = &mut self.operators;
             let step_events = &mut self.step_events;
             let mut parallel = || {
@@ -212,16 +310,6 @@ impl Simulation {
                 .enumerate()
                 .for_each(advance);
         }
-        self.step += 1;
-        let after = self.time_secs();
-        for (i, events) in self.step_events.iter().enumerate() {
-            if *events != StepEvents::default() {
-                // Walking starts and floor touches happen at the start of the
-                // step, the rest at its end.
-                self.tracker.operator_events(i, events, time_secs, after, sink);
-            }
-        }
-        self.tracker.after_step(&self.operators, after);
     }
 
     /// Runs to the end (or until `keep_going` returns false, checked every
@@ -233,12 +321,17 @@ impl Simulation {
         mut keep_going: impl FnMut(&Self) -> bool,
     ) -> Summary {
         let check_every = check_every.max(1);
+        let mut next_check = (self.step / check_every + 1).saturating_mul(check_every);
         let mut cancelled = false;
         while !self.is_finished() {
             self.step(sink);
-            if self.step.is_multiple_of(check_every) && !keep_going(self) {
-                cancelled = true;
-                break;
+            // A coarse step may pass over a multiple of `check_every`.
+            if self.step >= next_check {
+                next_check = (self.step / check_every + 1).saturating_mul(check_every);
+                if !keep_going(self) {
+                    cancelled = true;
+                    break;
+                }
             }
         }
         if !cancelled {
@@ -256,9 +349,13 @@ impl Simulation {
 
     /// The summary of the run so far.
     pub fn summary(&self, cancelled: bool) -> Summary {
-        let mut summary = self
-            .tracker
-            .summary(&self.scenario, self.step, self.time_secs(), cancelled);
+        let mut summary = self.tracker.summary(
+            &self.scenario,
+            self.step,
+            self.operator_steps,
+            self.time_secs(),
+            cancelled,
+        );
         for observer in &self.observers {
             observer.report(&mut summary);
         }

@@ -9,12 +9,20 @@ use crate::ground_motion::JmaClass;
 pub struct Summary {
     /// Scenario name.
     pub scenario: String,
-    /// Integration step, s.
+    /// Integration step, s: the contact step under step control.
     pub dt_secs: f64,
+    /// The coarse step of step control, s; `None` for the fixed step
+    /// (docs/step-control.md).
+    #[serde(default)]
+    pub coarse_dt_secs: Option<f64>,
     /// Simulated time, s.
     pub duration_secs: f64,
-    /// Steps taken.
+    /// Contact steps in the simulated time (`duration_secs / dt_secs`).
     pub steps: u64,
+    /// Steps the operators actually took, fine and coarse, not counting
+    /// bodies at rest: the work done.
+    #[serde(default)]
+    pub operator_steps: u64,
     /// Whether the run was stopped before its end.
     pub cancelled: bool,
     /// How contact forces entered the equations.

@@ -177,6 +177,7 @@ pub fn check_scenario(
             );
         }
     }
+    check_coarse_dt(scenario, issues);
     validate_contact(&scenario.contact, "contact.", issues);
     scenario.injury.issues("injury.", issues);
     check_ground_motion_spec(scenario, issues);
@@ -195,6 +196,43 @@ pub fn check_scenario(
         check_dt(scenario, &operators, issues);
     }
     operators
+}
+
+/// Step control (docs/step-control.md): the coarse step is a whole number of
+/// contact steps, and the output period a whole number of coarse steps, so
+/// that every operator is in step at each output frame.
+fn check_coarse_dt(scenario: &Scenario, issues: &mut Issues) {
+    let Some(coarse) = scenario.coarse_dt_secs else {
+        return;
+    };
+    let whole = |x: f64| x >= 1.0 - 1e-9 && (x - x.round()).abs() <= 1e-6 * x;
+    issues.positive("coarse_dt_secs", coarse);
+    if !(coarse > 0.0 && coarse.is_finite() && scenario.dt_secs > 0.0) {
+        return;
+    }
+    let ratio = coarse / scenario.dt_secs;
+    if !whole(ratio) {
+        issues.error(
+            "coarse_dt_secs",
+            format!(
+                "must be a whole multiple of dt_secs ({} s), got {coarse} s ({ratio:.3} steps)",
+                scenario.dt_secs
+            ),
+        );
+        return;
+    }
+    if scenario.output_rate_hz > 0.0 {
+        let per_frame = 1.0 / (scenario.output_rate_hz * coarse);
+        if !whole(per_frame) {
+            issues.error(
+                "coarse_dt_secs",
+                format!(
+                    "the output period (1 / {} Hz) must be a whole number of coarse steps, got {per_frame:.3} of {coarse} s",
+                    scenario.output_rate_hz
+                ),
+            );
+        }
+    }
 }
 
 fn check_ground_motion_spec(scenario: &Scenario, issues: &mut Issues) {

@@ -31,6 +31,13 @@ pub struct Scenario {
     /// Integration step, s (MODEL.md §6).
     #[serde(default = "Scenario::default_dt_secs")]
     pub dt_secs: f64,
+    /// Step control (docs/step-control.md): operators that nothing can touch
+    /// within this step, s, and that are near no fall, walking start or goal,
+    /// advance by it; the rest advance by `dt_secs`, the contact step. A whole
+    /// multiple of `dt_secs`, and a whole fraction of the output period.
+    /// `None`, the default, is MODEL.md §6's fixed step: `dt_secs` throughout.
+    #[serde(default)]
+    pub coarse_dt_secs: Option<f64>,
     /// Simulated time, s. Defaults to the ground-motion window (or record) length.
     #[serde(default)]
     pub duration_secs: Option<f64>,
@@ -69,6 +76,10 @@ impl Scenario {
     pub const DEFAULT_WALK_THRESHOLD_GAL: f64 = 60.0;
     /// MODEL.md §6.
     pub const DEFAULT_DT_SECS: f64 = 1e-4;
+    /// The coarse step the shipped scenarios use, s (docs/step-control.md):
+    /// ten contact steps, still 30 steps per period of the fastest closed-loop
+    /// pole (about 33 s⁻¹, MODEL.md §3.1) and 5-10 per record sample.
+    pub const RECOMMENDED_COARSE_DT_SECS: f64 = 1e-3;
     /// MODEL.md §6.
     pub const DEFAULT_OUTPUT_RATE_HZ: f64 = 100.0;
 
@@ -92,6 +103,7 @@ impl Scenario {
             ground_motion,
             walk_threshold_gal: Self::DEFAULT_WALK_THRESHOLD_GAL,
             dt_secs: Self::DEFAULT_DT_SECS,
+            coarse_dt_secs: None,
             duration_secs: None,
             output_rate_hz: Self::DEFAULT_OUTPUT_RATE_HZ,
             vertical_motion: false,

@@ -419,16 +419,25 @@ pub fn simulation(scenario: Scenario) -> Simulation {
 /// (never touching), under a record scaled to a JMA intensity; the whole
 /// record, run to its end.
 pub fn standing_pair_at_intensity(files: Vec<String>, intensity: f64) -> Summary {
+    standing_pair_at_intensity_with(files, intensity, Scenario::DEFAULT_DT_SECS, None)
+}
+
+/// [`standing_pair_at_intensity`] with a coarse step (docs/step-control.md).
+pub fn standing_pair_at_intensity_with(
+    files: Vec<String>,
+    intensity: f64,
+    dt_secs: f64,
+    coarse_dt_secs: Option<f64>,
+) -> Summary {
     let operators = [0.0, 90.0]
         .iter()
         .enumerate()
         .map(|(i, h)| standing(&format!("facing-{h}"), [3.0 + 6.0 * i as f64, 5.0], *h, Body::default()))
         .collect();
-    let mut sim = simulation(open_floor_scenario(
-        [20.0, 10.0],
-        operators,
-        record(files, Scaling::JmaIntensity(intensity)),
-    ));
+    let mut scenario = open_floor_scenario([20.0, 10.0], operators, record(files, Scaling::JmaIntensity(intensity)));
+    scenario.dt_secs = dt_secs;
+    scenario.coarse_dt_secs = coarse_dt_secs;
+    let mut sim = simulation(scenario);
     sim.run(&mut NullSink, u64::MAX, |_| true)
 }
 
