@@ -35,6 +35,10 @@ use quakesway_sim::runner::{ForcePeak, NullSink, OperatorSummary, Simulation, Su
 use quakesway_sim::scenario::Scenario;
 
 const COARSE_SECS: f64 = Scenario::RECOMMENDED_COARSE_DT_SECS;
+
+/// A shipped record by name, and the files it is read from.
+type Record = (&'static str, fn() -> Vec<String>);
+const RECORDS: [Record; 2] = [("El Centro", el_centro_files), ("K-NET AOM003", knet_files)];
 const FALL_SECS: f64 = 0.05;
 const CONTACT_SECS: f64 = 1e-3;
 const RELATIVE: f64 = 0.01;
@@ -345,8 +349,7 @@ fn the_console_impact() {
 
 #[test]
 fn standing_operators_on_every_shipped_record_at_four_intensities() {
-    let records: [(&str, fn() -> Vec<String>); 2] = [("El Centro", el_centro_files), ("K-NET AOM003", knet_files)];
-    let jobs: Vec<_> = records
+    let jobs: Vec<_> = RECORDS
         .iter()
         .flat_map(|&(name, files)| [4.0, 4.8, 6.4, 6.9].map(|jma| (name, files, jma)))
         .collect();
@@ -446,8 +449,7 @@ fn before_a_fall_step_control_stays_within_the_fixed_steps_own_error() {
             }
         }
     }
-    let records: [(&str, fn() -> Vec<String>); 2] = [("El Centro", el_centro_files), ("K-NET AOM003", knet_files)];
-    for (name, files) in records {
+    for (name, files) in RECORDS {
         for heading_deg in [0.0, 90.0] {
             let go = |dt_secs, coarse_dt_secs| {
                 let operators = vec![standing("op", [3.0, 5.0], heading_deg, Body::default())];

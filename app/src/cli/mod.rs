@@ -1,6 +1,6 @@
 //! The headless command line: `run`, `check`, `motion`, `schema` and `bench`.
 
-mod bench_command;
+mod bench;
 mod check_command;
 mod motion_command;
 mod run_command;
@@ -49,8 +49,8 @@ pub enum Command {
         #[arg(value_enum, default_value_t = schema_command::Which::Both)]
         which: schema_command::Which,
     },
-    /// Measure operator-steps per second on one thread.
-    Bench(bench_command::BenchArgs),
+    /// Measure simulation speed, with step control and at the fixed step.
+    Bench(bench::BenchArgs),
 }
 
 /// Runs the command line.
@@ -70,7 +70,7 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
         Some(Command::Check { files }) => check_command::run(&files),
         Some(Command::Motion(args)) => motion_command::run(&args),
         Some(Command::Schema { which }) => schema_command::run(which),
-        Some(Command::Bench(args)) => bench_command::run(&args),
+        Some(Command::Bench(args)) => bench::run(&args),
     }
 }
 

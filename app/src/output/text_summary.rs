@@ -7,10 +7,22 @@ use quakesway_sim::runner::Summary;
 pub fn text_summary(summary: &Summary) -> String {
     let mut s = String::new();
     let g = &summary.ground_motion;
+    let stepping = match summary.coarse_dt_secs {
+        // docs/step-control.md: the share of the fixed step's work done.
+        Some(coarse) => {
+            let fixed_work = summary.steps as f64 * summary.operators.len().max(1) as f64;
+            format!(
+                "steps of {coarse} s, and of {} s near contacts and falls ({:.0} % of the fixed step's operator-steps)",
+                summary.dt_secs,
+                100.0 * summary.operator_steps as f64 / fixed_work.max(1.0)
+            )
+        }
+        None => format!("steps of {} s", summary.dt_secs),
+    };
     let _ = writeln!(
         s,
-        "{}: {:.2} s simulated in steps of {} s ({} contact formulation)",
-        summary.scenario, summary.duration_secs, summary.dt_secs, summary.contact_formulation
+        "{}: {:.2} s simulated in {stepping} ({} contact formulation)",
+        summary.scenario, summary.duration_secs, summary.contact_formulation
     );
     let _ = writeln!(
         s,

@@ -42,6 +42,7 @@ pub struct Simulation {
     step_events: Vec<StepEvents>,
     floor_touches: Vec<Option<ParticleKind>>,
     control: StepControl,
+    bodies_stale: bool,
     operator_steps: u64,
     at_rest: usize,
     pool: Option<Arc<rayon::ThreadPool>>,
@@ -93,6 +94,7 @@ impl Simulation {
             step_events: vec![StepEvents::default(); operators.len()],
             floor_touches: Vec::new(),
             control: StepControl::new(operators.len(), steps_per_coarse),
+            bodies_stale: false,
             operator_steps: 0,
             at_rest: 0,
             pool: None,
@@ -147,7 +149,8 @@ impl Simulation {
     /// One operator, mutably: for tests that start from a given state.
     pub fn operator_mut(&mut self, index: usize) -> Option<&mut SimOperator> {
         let op = self.operators.get_mut(index)?;
-        self.bodies[index] = op.contact_body();
+        // The caller changes the state after this returns.
+        self.bodies_stale = true;
         Some(op)
     }
 
@@ -166,8 +169,10 @@ impl Simulation {
         let time_secs = self.time_secs();
         let fixed = self.control.is_fixed();
         let window_start = self.control.is_window_start(self.step);
-        for (body, op) in self.bodies.iter_mut().zip(&self.operators) {
-            *body = op.contact_body();
+        if std::mem::take(&mut self.bodies_stale) {
+            for (body, op) in self.bodies.iter_mut().zip(&self.operators) {
+                *body = op.contact_body();
+            }
         }
         // Inside a window only the operators at the contact step can touch.
         let participants = (!window_start).then(|| self.control.participants());
@@ -273,7 +278,8 @@ impl Simulation {
         let forces = &self.forces;
         let touches = &self.floor_touches;
         let plan = self.control.plan();
-        let advance = |(i, (op, events)): (usize, (&mut SimOperator, &mut StepEvents))| {
+        // Each operator refreshes its own contact body, on its own thread.
+        let advance = |(i, ((op, events), body)): (usize, ((&mut SimOperator, &mut StepEvents), &mut ContactBody))| {
             let ctx = match plan[i] {
                 OperatorStep::Skip => {
                     *events = StepEvents::default();
@@ -283,6 +289,7 @@ impl Simulation {
                 OperatorStep::Coarse => coarse_ctx,
             };
             *events = op.advance(ctx, &forces.applied_n[i], touches[i]);
+            *body = op.contact_body();
         };
         // A one-thread pool would only add a hand-over per step.
         let threads = self
@@ -292,10 +299,12 @@ impl Simulation {
         if advancing >= Self::PARALLEL_MIN_OPERATORS && threads > 1 {
             let operators = &mut self.operators;
             let step_events = &mut self.step_events;
+            let bodies = &mut self.bodies;
             let mut parallel = || {
                 operators
                     .par_iter_mut()
                     .zip(step_events.par_iter_mut())
+                    .zip(bodies.par_iter_mut())
                     .enumerate()
                     .for_each(advance)
             };
@@ -307,6 +316,7 @@ impl Simulation {
             self.operators
                 .iter_mut()
                 .zip(self.step_events.iter_mut())
+                .zip(self.bodies.iter_mut())
                 .enumerate()
                 .for_each(advance);
         }

@@ -1,5 +1,5 @@
 use egui::{ComboBox, Grid, Ui};
-use quakesway_sim::scenario::FurnitureKind;
+use quakesway_sim::scenario::{FurnitureKind, Scenario};
 
 use super::fields::{number_row, point_row, set_label, text_row};
 use super::operator_properties::operator_ui;
@@ -69,6 +69,27 @@ fn scenario_ui(ui: &mut Ui, doc: &mut Document) -> Option<String> {
         if number_row(ui, "Time step", &mut s.dt_secs, 1e-5, 1e-6..=0.01, " s") {
             changed = Some(set_label("time step", ""));
         }
+        let l = ui.label("Coarse step");
+        ui.horizontal(|ui| {
+            // docs/step-control.md: off is the fixed step of MODEL.md §6.
+            let mut on = s.coarse_dt_secs.is_some();
+            if ui.checkbox(&mut on, "step control").labelled_by(l.id).changed() {
+                s.coarse_dt_secs = on.then_some(Scenario::RECOMMENDED_COARSE_DT_SECS);
+                changed = Some(set_label("coarse step", ""));
+            }
+            if let Some(c) = &mut s.coarse_dt_secs
+                && ui
+                    .add(egui::DragValue::new(c).speed(1e-4).range(1e-5..=0.01).suffix(" s"))
+                    .labelled_by(l.id)
+                    .changed()
+            {
+                changed = Some(set_label("coarse step", ""));
+            }
+            if s.coarse_dt_secs.is_none() {
+                ui.weak("(the time step throughout)");
+            }
+        });
+        ui.end_row();
         let l = ui.label("Duration");
         ui.horizontal(|ui| {
             let mut fixed = s.duration_secs.is_some();

@@ -1,99 +1,103 @@
-use std::path::Path;
-use std::sync::Arc;
-use std::time::Instant;
+use std::path::{Path, PathBuf};
 
-use anyhow::Context as _;
 use quakesway_sim::ground_motion::SyntheticPreset;
-use quakesway_sim::runner::{EventKind, NullSink, Simulation};
 use quakesway_sim::scenario::{
     Furniture, FurnitureKind, GroundMotionSource, GroundMotionSpec, Layout, LayoutSource, OperatorSpec,
     ResolvedScenario, Scaling, Scenario, Wall,
 };
 
-/// Arguments of `quakesway bench`.
-#[derive(Debug, clap::Args)]
-pub struct BenchArgs {
-    /// Operator counts to measure.
-    #[arg(long, value_delimiter = ',', default_values_t = [1, 10, 100, 1000])]
-    pub operators: Vec<usize>,
-    /// Operator-steps each case times at least: a case is run again until
-    /// it has done that many (more is steadier).
-    #[arg(long, default_value_t = 20_000_000)]
-    pub operator_steps: u64,
-    /// Simulated seconds per run, from 30 s into the tohoku-like record.
-    #[arg(long, default_value_t = 3.0)]
-    pub secs: f64,
-    /// Which benchmark: standing operators, a dense crowd with contacts, or both.
-    #[arg(long, value_enum, default_value_t = Case::All)]
-    pub case: Case,
+use super::Case;
+
+/// One scenario to time: what it is, and how many operators it has.
+pub(super) struct BenchCase {
+    /// The name in the report.
+    pub name: &'static str,
+    /// Operators in it.
+    pub operators: usize,
+    /// The scenario, at the fixed step (`coarse_dt_secs: None`).
+    pub scenario: Scenario,
+    /// Where relative paths in it are resolved from.
+    pub path: PathBuf,
 }
 
-/// The benchmark cases.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
-pub enum Case {
-    /// Standing operators 2 m apart on an open floor: no contacts.
-    Standing,
-    /// Operators packed at 1.5 per m² among furniture, walking: contacts.
-    Crowd,
-    /// Both.
-    All,
-}
-
-/// `quakesway bench`: operator-steps per second on one thread, under the
-/// tohoku-like record.
-pub fn run(args: &BenchArgs) -> anyhow::Result<()> {
-    let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(1)
-        .thread_name(|i| format!("quakesway-bench-{i}"))
-        .build()
-        .context("cannot start the benchmark thread")?;
-    let pool = Arc::new(pool);
-    let cases: &[Case] = match args.case {
-        Case::All => &[Case::Standing, Case::Crowd],
-        Case::Standing => &[Case::Standing],
-        Case::Crowd => &[Case::Crowd],
-    };
-    println!(
-        "case      operators  runs    steps   wall_s   operator_steps_per_s   ns_per_operator_step   contacts   falls"
-    );
-    for &case in cases {
-        for &n in &args.operators {
-            let steps = (args.secs / Scenario::DEFAULT_DT_SECS).round().max(1.0) as u64;
-            let scenario = Arc::new(match case {
-                Case::Crowd => crowd(n, steps)?,
-                _ => standing(n, steps)?,
-            });
-            // Every count simulates the same seconds of the same record;
-            // small crowds are run again until the work is worth timing.
-            let runs = args.operator_steps.div_ceil(n.max(1) as u64 * steps).max(1);
-            let mut wall = 0.0;
-            let mut summary = None;
-            for _ in 0..runs {
-                let mut sim = Simulation::new(scenario.clone())?;
-                sim.set_thread_pool(pool.clone());
-                let started = Instant::now();
-                let s = sim.run(&mut NullSink, u64::MAX, |_| true);
-                wall += started.elapsed().as_secs_f64();
-                summary = Some(s);
-            }
-            let Some(summary) = summary else { continue };
-            let op_steps = (runs * n as u64 * summary.steps) as f64;
-            let name = if case == Case::Crowd { "crowd" } else { "standing" };
-            let contacts = summary
-                .events
+impl BenchCase {
+    /// The cases of `case`, one per operator count where it has counts.
+    pub(super) fn all(case: Case, operator_counts: &[usize], secs: f64) -> anyhow::Result<Vec<Self>> {
+        let steps = (secs / Scenario::DEFAULT_DT_SECS).round().max(1.0) as u64;
+        let bench = || PathBuf::from("bench.ron");
+        Ok(match case {
+            Case::Standing | Case::Crowd => operator_counts
                 .iter()
-                .filter(|e| matches!(e.kind, EventKind::ContactStarted { .. }))
-                .count();
-            let falls = summary.operators.iter().filter(|o| o.fell).count();
-            println!(
-                "{name:9} {n:9} {runs:5} {:8} {wall:8.3} {:22.0} {:22.1} {contacts:10} {falls:7}",
-                summary.steps,
-                op_steps / wall,
-                1e9 * wall / op_steps
-            );
-        }
+                .map(|&n| Self {
+                    name: if case == Case::Crowd { "crowd" } else { "standing" },
+                    operators: n,
+                    scenario: if case == Case::Crowd {
+                        crowd(n, steps)
+                    } else {
+                        standing(n, steps)
+                    },
+                    path: bench(),
+                })
+                .collect(),
+            Case::CaseB => {
+                let path = shipped("scenarios/case-b.ron");
+                let mut scenario = Scenario::from_path(&path)
+                    .map_err(|e| anyhow::anyhow!("the case-b benchmark needs {}: {e}", path.display()))?;
+                scenario.coarse_dt_secs = None;
+                vec![Self {
+                    name: "case-b",
+                    operators: scenario.operators.len(),
+                    scenario,
+                    path,
+                }]
+            }
+            Case::StandingRecord => vec![Self {
+                name: "standing-record",
+                operators: 1,
+                scenario: standing_record(),
+                path: bench(),
+            }],
+            Case::All => {
+                let mut all = Vec::new();
+                for one in [Case::Standing, Case::Crowd, Case::CaseB, Case::StandingRecord] {
+                    all.extend(Self::all(one, operator_counts, secs)?);
+                }
+                all
+            }
+        })
     }
-    Ok(())
+
+    /// The scenario resolved, with step control at `coarse_dt_secs` (or the
+    /// fixed step for `None`).
+    pub(super) fn resolve(&self, coarse_dt_secs: Option<f64>) -> anyhow::Result<ResolvedScenario> {
+        let mut scenario = self.scenario.clone();
+        scenario.coarse_dt_secs = coarse_dt_secs;
+        Ok(ResolvedScenario::resolve(scenario, &self.path)?)
+    }
+}
+
+/// A shipped file: in the current folder, or else in the source tree.
+fn shipped(name: &str) -> PathBuf {
+    let here = PathBuf::from(name);
+    if here.exists() {
+        return here;
+    }
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("..").join(name)
+}
+
+/// One operator standing through the whole tohoku-like record.
+fn standing_record() -> Scenario {
+    let operators = vec![OperatorSpec::standing("op-0", [2.0, 2.0])];
+    let motion = GroundMotionSpec {
+        source: GroundMotionSource::Synthetic {
+            preset: SyntheticPreset::TohokuLike,
+            seed: quakesway_sim::ground_motion::DEFAULT_SEED,
+        },
+        scale: Scaling::None,
+        axis_rotation_deg: 0.0,
+        window_secs: None,
+    };
+    Scenario::new(LayoutSource::Inline(Layout::open_floor([4.0, 4.0])), operators, motion)
 }
 
 /// The strong part of the tohoku-like record's first packet, from 30 s.
@@ -109,11 +113,7 @@ fn shaking(steps: u64) -> GroundMotionSpec {
     }
 }
 
-fn resolve(scenario: Scenario) -> anyhow::Result<ResolvedScenario> {
-    Ok(ResolvedScenario::resolve(scenario, Path::new("bench.ron"))?)
-}
-
-fn standing(n: usize, steps: u64) -> anyhow::Result<ResolvedScenario> {
+fn standing(n: usize, steps: u64) -> Scenario {
     let side = (n as f64).sqrt().ceil() as usize;
     let spacing = 2.0;
     let floor = side as f64 * spacing + 2.0;
@@ -132,13 +132,13 @@ fn standing(n: usize, steps: u64) -> anyhow::Result<ResolvedScenario> {
         shaking(steps),
     );
     scenario.duration_secs = Some(steps as f64 * scenario.dt_secs);
-    resolve(scenario)
+    scenario
 }
 
 /// Operators packed at 1.5 per m² in a walled room with rows of desks,
 /// alternate rows walking north and south into each other: a crowd in which
 /// contacts happen within the first seconds.
-fn crowd(n: usize, steps: u64) -> anyhow::Result<ResolvedScenario> {
+fn crowd(n: usize, steps: u64) -> Scenario {
     let spacing = (1.0_f64 / 1.5).sqrt();
     let per_row = ((n as f64).sqrt().ceil() as usize).max(1);
     let rows = n.div_ceil(per_row);
@@ -201,5 +201,5 @@ fn crowd(n: usize, steps: u64) -> anyhow::Result<ResolvedScenario> {
     let mut scenario = Scenario::new(LayoutSource::Inline(layout), operators, shaking(steps));
     scenario.duration_secs = Some(steps as f64 * scenario.dt_secs);
     scenario.walk_threshold_gal = 1.0;
-    resolve(scenario)
+    scenario
 }

@@ -1,0 +1,159 @@
+//! `quakesway bench`: simulation speed, with step control and at the fixed step.
+
+mod bench_case;
+mod comparison;
+
+use std::sync::Arc;
+use std::time::Instant;
+
+use anyhow::Context as _;
+use quakesway_sim::runner::{EventKind, NullSink, Simulation, Summary};
+use quakesway_sim::scenario::{ResolvedScenario, Scenario};
+
+use bench_case::BenchCase;
+use comparison::Comparison;
+
+/// Arguments of `quakesway bench`.
+#[derive(Debug, clap::Args)]
+pub struct BenchArgs {
+    /// Operator counts to measure (standing and crowd).
+    #[arg(long, value_delimiter = ',', default_values_t = [1, 10, 100, 1000])]
+    pub operators: Vec<usize>,
+    /// Operator-steps each case times at least, counted at the fixed step's
+    /// rate (simulated seconds × operators / dt_secs): a case is run again
+    /// until it has done that much (more is steadier).
+    #[arg(long, default_value_t = 20_000_000)]
+    pub operator_steps: u64,
+    /// Simulated seconds per run of standing and crowd, from 30 s into the
+    /// tohoku-like record.
+    #[arg(long, default_value_t = 3.0)]
+    pub secs: f64,
+    /// Which benchmark.
+    #[arg(long, value_enum, default_value_t = Case::All)]
+    pub case: Case,
+    /// Threads to advance operators on (from 256 operators on, MODEL.md §6).
+    #[arg(long, default_value_t = 1)]
+    pub threads: usize,
+    /// Time the fixed step only (`coarse_dt_secs: None`), not step control.
+    #[arg(long, conflicts_with = "compare_fixed")]
+    pub fixed: bool,
+    /// Also time the same work at the fixed step, in the same process, and
+    /// print the speed ratio and how far the results differ.
+    #[arg(long)]
+    pub compare_fixed: bool,
+}
+
+/// The benchmark cases.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum Case {
+    /// Standing operators 2 m apart on an open floor: no contacts.
+    Standing,
+    /// Operators packed at 1.5 per m² among furniture, walking: contacts.
+    Crowd,
+    /// The shipped `scenarios/case-b.ron`: 62 s, 2 operators walking, one overtaking.
+    CaseB,
+    /// One operator standing through the whole tohoku-like record (190 s).
+    StandingRecord,
+    /// All of the above.
+    All,
+}
+
+/// What one timing found.
+struct Timing {
+    runs: u64,
+    wall_secs: f64,
+    summary: Summary,
+}
+
+/// `quakesway bench`.
+pub fn run(args: &BenchArgs) -> anyhow::Result<()> {
+    let threads = args.threads.max(1);
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(threads)
+        .thread_name(|i| format!("quakesway-bench-{i}"))
+        .build()
+        .context("cannot start the benchmark threads")?;
+    let pool = Arc::new(pool);
+    let coarse = (!args.fixed).then_some(Scenario::RECOMMENDED_COARSE_DT_SECS);
+    println!(
+        "{:16} {:>9} {:>7} {:>10} {:>4} {:>8} {:>8} {:>10} {:>12} {:>9} {:>8} {:>5}",
+        "case",
+        "operators",
+        "threads",
+        "stepping",
+        "runs",
+        "sim_s",
+        "wall_s",
+        "x_realtime",
+        "Mop_steps/s",
+        "ns/step",
+        "contacts",
+        "falls"
+    );
+    for bench in BenchCase::all(args.case, &args.operators, args.secs)? {
+        let scenario = Arc::new(bench.resolve(coarse)?);
+        let timed = time(&scenario, &pool, args.operator_steps)?;
+        report(&bench, threads, coarse, &timed);
+        if args.compare_fixed {
+            let fixed_scenario = Arc::new(bench.resolve(None)?);
+            let fixed = time(&fixed_scenario, &pool, args.operator_steps)?;
+            report(&bench, threads, None, &fixed);
+            let speedup = (fixed.wall_secs / fixed.runs as f64) / (timed.wall_secs / timed.runs as f64);
+            let c = Comparison::of(&fixed.summary, &timed.summary);
+            println!("  step control vs fixed: {speedup:.2}x faster; {c}");
+        }
+    }
+    Ok(())
+}
+
+/// Runs `scenario` until the work, counted at the fixed step's rate, reaches
+/// `operator_steps`, and times it.
+fn time(
+    scenario: &Arc<ResolvedScenario>,
+    pool: &Arc<rayon::ThreadPool>,
+    operator_steps: u64,
+) -> anyhow::Result<Timing> {
+    let n = scenario.operators.len().max(1) as u64;
+    let steps = (scenario.duration_secs / scenario.scenario.dt_secs).round().max(1.0) as u64;
+    let runs = operator_steps.div_ceil(n * steps).max(1);
+    let mut wall_secs = 0.0;
+    let mut summary = None;
+    for _ in 0..runs {
+        let mut sim = Simulation::new(scenario.clone())?;
+        sim.set_thread_pool(pool.clone());
+        let started = Instant::now();
+        let s = sim.run(&mut NullSink, u64::MAX, |_| true);
+        wall_secs += started.elapsed().as_secs_f64();
+        summary = Some(s);
+    }
+    let summary = summary.context("no run was timed")?;
+    Ok(Timing {
+        runs,
+        wall_secs,
+        summary,
+    })
+}
+
+fn report(bench: &BenchCase, threads: usize, coarse: Option<f64>, t: &Timing) {
+    let s = &t.summary;
+    let runs = t.runs as f64;
+    let fixed_rate_steps = runs * s.steps as f64 * bench.operators as f64;
+    let contacts = s
+        .events
+        .iter()
+        .filter(|e| matches!(e.kind, EventKind::ContactStarted { .. }))
+        .count();
+    let falls = s.operators.iter().filter(|o| o.fell).count();
+    let stepping = coarse.map_or_else(|| "fixed".to_owned(), |c| format!("{c:.0e}"));
+    println!(
+        "{:16} {:>9} {threads:>7} {stepping:>10} {:>4} {:>8.1} {:>8.3} {:>10.0} {:>12.2} {:>9.1} {contacts:>8} {falls:>5}",
+        bench.name,
+        bench.operators,
+        t.runs,
+        s.duration_secs,
+        t.wall_secs,
+        runs * s.duration_secs / t.wall_secs,
+        fixed_rate_steps / t.wall_secs / 1e6,
+        1e9 * t.wall_secs / (runs * s.operator_steps.max(1) as f64),
+    );
+}
