@@ -237,7 +237,14 @@ impl SimOperator {
                 }
                 self.integrate_coarse(ctx, coarse.floor_end_m_s2);
                 self.after_coarse_step = true;
-                (steps, contact_dt)
+                // A reference moving at a steady speed along a straight line
+                // needs no contact steps; one speeding up or slowing down or
+                // turning is followed at them, as at the fixed step.
+                if self.route.is_cruising(ctx.dt_secs) {
+                    (1, ctx.dt_secs)
+                } else {
+                    (steps, contact_dt)
+                }
             }
             None => {
                 if self.after_coarse_step {

@@ -97,6 +97,24 @@ impl RouteFollower {
         }
     }
 
+    /// Whether the reference moves at the walking speed for the next
+    /// `horizon_secs`: past its ramp, not yet slowing for the goal, and not
+    /// about to turn a corner. Then one step of `horizon_secs` puts it where
+    /// many short ones would (step control, docs/step-control.md).
+    pub fn is_cruising(&self, horizon_secs: f64) -> bool {
+        let Some(walked_secs) = self.walking_secs else {
+            return false;
+        };
+        if walked_secs < Self::RAMP_SECS || self.arrived() {
+            return false;
+        }
+        let reach_m = self.walking_speed_m_s * horizon_secs;
+        let to_corner_m = self.position_m.distance(self.points_m[self.segment + 1]);
+        let left_m = to_corner_m + self.to_goal_m[self.segment + 1] - reach_m;
+        let deceleration = self.walking_speed_m_s / Self::RAMP_SECS;
+        to_corner_m > reach_m && (2.0 * deceleration * left_m).sqrt() > self.walking_speed_m_s
+    }
+
     /// Advances the reference by one step of `dt_secs` and returns it.
     ///
     /// `cop_m` is the operator's current CoP: the reference does not move while
