@@ -353,8 +353,11 @@ impl ContactSet {
                 key: ContactKey::Pair(a, b),
                 overlap_m: reach - distance,
                 normal,
-                // The middle of the overlap: the same point from either side.
-                point_m: body_b.position_m[kb] + normal * (body_b.radius_m[kb] - 0.5 * (reach - distance)),
+                // The middle of the overlap, written so that it is the same
+                // point, bit for bit, with the two bodies the other way round
+                // (a swap negates `normal` and the radius difference exactly).
+                point_m: 0.5 * (body_a.position_m[ka] + body_b.position_m[kb])
+                    + normal * (0.5 * (body_b.radius_m[kb] - body_a.radius_m[ka])),
                 v_rel_m_s: body_b.velocity_m_s[kb] - body_a.velocity_m_s[ka],
                 law,
             });
