@@ -306,6 +306,16 @@ fn invalid_input_exits_2_naming_the_file_the_field_and_the_problem() {
             scenario_text(standing, "output_rate_hz: 300.0,"),
             vec!["output_rate_hz", "whole number"],
         ),
+        (
+            "coarse-not-a-multiple.ron",
+            scenario_text(standing, "coarse_dt_secs: Some(0.00015),"),
+            vec!["coarse_dt_secs", "whole multiple of dt_secs"],
+        ),
+        (
+            "coarse-not-in-the-output-period.ron",
+            scenario_text(standing, "coarse_dt_secs: Some(0.0003),"),
+            vec!["coarse_dt_secs", "output period"],
+        ),
         ("not-ron.ron", "Scenario(layout: ".to_owned(), vec!["line 1"]),
     ];
     for (name, text, expected) in cases {
