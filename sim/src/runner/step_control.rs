@@ -43,11 +43,14 @@ impl StepControl {
     /// Added to every angle's reach towards the fall angle, rad.
     pub(crate) const ANGLE_MARGIN_RAD: f64 = 1e-3;
     /// A body leaning past this fraction of the fall angle (MODEL.md §3.4;
-    /// 8.75° of the default 35°) takes the contact step. Where a fall ends,
-    /// and how hard, hangs on the state it starts from: watched from 0.35 of
-    /// the fall angle on, a fall on El Centro at JMA 6.4 hit the floor 1.2 %
-    /// harder at the hip than at the fixed step; from a quarter on, all its
-    /// figures are within 0.13 % (sim/tests/step_control_accuracy.rs).
+    /// 8.75° of the default 35°) takes the contact step: where a fall ends,
+    /// and how hard, hangs on the state it starts from. Chosen with
+    /// sim/tests/step_control_accuracy.rs while the coarse step was being
+    /// built, when from a quarter of the fall angle on, a hip on El Centro at
+    /// JMA 6.4 landed within 0.13 % of the fixed step, and from half of it on
+    /// 17 % softer. In the final scheme the fraction matters less: 0.15, 0.25,
+    /// 0.35 and 0.5 give that landing 1.1, 2.1, 2.1 and 2.0 % (one of the
+    /// test's known exceptions).
     pub(crate) const FALL_WATCH_FRACTION: f64 = 0.25;
     /// A body whose balance control is past this fraction of its force or
     /// torque limit (MODEL.md §3.1) takes the contact step: a clamp is a kink
