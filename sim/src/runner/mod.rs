@@ -5,6 +5,7 @@ mod frame;
 mod frame_sink;
 mod injury_observer;
 mod metric_observer;
+mod operator_step;
 mod run_tracker;
 mod sim_operator;
 mod simulation;

@@ -3,8 +3,9 @@ use std::sync::Arc;
 use glam::DVec3;
 use rayon::prelude::*;
 
+use super::operator_step::OperatorStep;
 use super::sim_operator::{CoarseStep, StepContext, StepEvents};
-use super::step_control::{OperatorStep, StepControl};
+use super::step_control::StepControl;
 use super::{
     Frame, FrameSink, InjuryObserver, MetricObserver, ObservedStep, OperatorFrame, RunTracker, SimOperator, Summary,
 };

@@ -1,18 +1,8 @@
 use super::SimOperator;
+use super::operator_step::OperatorStep;
 use crate::contact::{ContactBody, ContactSet};
 use crate::obstacle::ObstacleSet;
 use crate::operator::OperatorMode;
-
-/// How one operator advances in one call of [`super::Simulation::step`].
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub(crate) enum OperatorStep {
-    /// Not at all: it took the whole coarse step at the window's start.
-    Skip,
-    /// By the contact step, `dt_secs`.
-    Fine,
-    /// By the coarse step, to the end of the window.
-    Coarse,
-}
 
 /// Step control (docs/step-control.md): time is cut into windows of one
 /// coarse step. At the start of each window, an operator that could touch

@@ -1,0 +1,10 @@
+/// How one operator advances in one call of [`super::Simulation::step`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum OperatorStep {
+    /// Not at all: it took the whole coarse step at the window's start.
+    Skip,
+    /// By the contact step, `dt_secs`.
+    Fine,
+    /// By the coarse step, to the end of the window.
+    Coarse,
+}
