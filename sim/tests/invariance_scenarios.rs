@@ -14,7 +14,7 @@
 
 mod common;
 
-use common::contact_helpers::{layout_path, rel_diff, resolve, run, scenario};
+use common::contact_helpers::{first_fall_secs, layout_path, rel_diff, resolve, run, scenario};
 use glam::DVec2;
 use quakesway_sim::runner::{EventKind, ForcePeak, OperatorSummary, Summary};
 use quakesway_sim::scenario::{Layout, LayoutSource, Scenario};
@@ -225,11 +225,7 @@ fn rotating_and_moving_the_control_room_evacuation_leaves_the_peaks_unchanged() 
     let file = "control-room-evacuation.ron";
     let mut original = scenario(file);
     let base = run(resolve(original.clone(), file));
-    let first_fall = base
-        .operators
-        .iter()
-        .filter_map(|o| o.fall_secs)
-        .fold(f64::INFINITY, f64::min);
+    let first_fall = first_fall_secs(&base);
     assert!(
         first_fall.is_finite() && first_fall > 1.0,
         "first fall at {first_fall} s"

@@ -28,7 +28,7 @@
 
 mod common;
 
-use common::contact_helpers::{resolve, scenario};
+use common::contact_helpers::{first_fall_secs, resolve, scenario};
 use common::operator_helpers::{el_centro_files, knet_files, standing_pair_at_intensity_with};
 use quakesway_sim::operator::ContactFormulation;
 use quakesway_sim::runner::{ForcePeak, NullSink, OperatorSummary, Simulation, Summary};
@@ -320,12 +320,7 @@ fn the_control_room_evacuation_up_to_its_first_fall_and_who_falls() {
     let fallers =
         |s: &Summary| -> Vec<String> { s.operators.iter().filter(|o| o.fell).map(|o| o.name.clone()).collect() };
     assert_eq!(fallers(&whole.fixed), fallers(&whole.controlled), "who falls");
-    let first_fall = whole
-        .fixed
-        .operators
-        .iter()
-        .filter_map(|o| o.fall_secs)
-        .fold(f64::INFINITY, f64::min);
+    let first_fall = first_fall_secs(&whole.fixed);
     assert!(
         first_fall.is_finite() && first_fall > 40.0,
         "first fall at {first_fall} s"

@@ -356,8 +356,13 @@ impl SimOperator {
         let head_z = self.geometry.position(ParticleKind::Head).z;
         let head_vz = self.geometry.velocity_m_s[ParticleKind::Head.index()].z;
         let lowest = head_z - grow * head_vz.abs() - StepControl::DISTANCE_MARGIN_M;
-        let sinks = !(lowest >= self.body.fall_head_height_fraction * self.body.standing_head_height_m());
+        let sinks = !(lowest >= self.fall_head_height_m());
         sets_off || arrives || tilts || steps_out || saturates || sinks
+    }
+
+    /// MODEL.md §3.4: the head height below which the body has fallen, m.
+    fn fall_head_height_m(&self) -> f64 {
+        self.body.fall_head_height_fraction * self.body.standing_head_height_m()
     }
 
     /// MODEL.md §3.4: past the fall angle in either plane, or the head below
@@ -369,7 +374,7 @@ impl SimOperator {
             .any(|p| p.theta1_rad.abs() > limit || p.theta2_rad.abs() > limit);
         let head_z = self.geometry.position(ParticleKind::Head).z;
         // NaN must count as fallen rather than upright.
-        let low = !(head_z >= self.body.fall_head_height_fraction * self.body.standing_head_height_m());
+        let low = !(head_z >= self.fall_head_height_m());
         tilted || low
     }
 }

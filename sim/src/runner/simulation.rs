@@ -197,7 +197,9 @@ impl Simulation {
         }
 
         let window_steps = self.control.steps_per_coarse().min(self.steps_total - self.step);
-        if !fixed && window_start {
+        // Under step control, the start of a window is where the steps are chosen.
+        let choosing = !fixed && window_start;
+        if choosing {
             self.control.choose(
                 &self.operators,
                 &self.bodies,
@@ -209,7 +211,7 @@ impl Simulation {
             );
         }
         // A window nobody needs the contact step in is one step for all.
-        let jump = !fixed && window_start && self.control.fine_count() == 0;
+        let jump = choosing && self.control.fine_count() == 0;
         let fine_ctx = StepContext {
             time_secs,
             dt_secs: dt,
@@ -223,7 +225,7 @@ impl Simulation {
         let coarse_end_secs = (self.step + window_steps) as f64 * dt;
         let coarse_ctx = StepContext {
             dt_secs: window_steps as f64 * dt,
-            coarse: (!fixed && window_start).then(|| CoarseStep {
+            coarse: choosing.then(|| CoarseStep {
                 floor_end_m_s2: self.scenario.ground_motion.acceleration_at(coarse_end_secs),
                 contact_steps: window_steps as u32,
             }),
@@ -269,7 +271,7 @@ impl Simulation {
             }
         }
         self.tracker.after_step(&self.operators, after);
-        if !fixed && window_start {
+        if choosing {
             self.control.plan_inside_window();
         }
     }

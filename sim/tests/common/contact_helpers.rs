@@ -51,6 +51,15 @@ pub fn run(resolved: Arc<ResolvedScenario>) -> Summary {
     sim.run(&mut NullSink, 1 << 20, |_| true)
 }
 
+/// When the run's first operator fell, s; infinite if nobody fell.
+pub fn first_fall_secs(summary: &Summary) -> f64 {
+    summary
+        .operators
+        .iter()
+        .filter_map(|o| o.fall_secs)
+        .fold(f64::INFINITY, f64::min)
+}
+
 /// Runs a resolved scenario with a sink that keeps every frame and event.
 pub fn run_recorded(resolved: Arc<ResolvedScenario>) -> (Summary, Recorder) {
     let mut sim = Simulation::new(resolved).expect("controllers");

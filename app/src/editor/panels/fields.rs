@@ -30,6 +30,50 @@ pub fn number_row(
     changed
 }
 
+/// How an optional number is edited: see [`optional_number_row`].
+pub struct OptionalNumber {
+    /// The checkbox that turns the number on.
+    pub toggle: &'static str,
+    /// The value it starts at when turned on.
+    pub default: f64,
+    /// Drag speed.
+    pub speed: f64,
+    /// Allowed values.
+    pub range: RangeInclusive<f64>,
+    /// Unit after the number.
+    pub suffix: &'static str,
+    /// What is shown instead while it is off.
+    pub absent: &'static str,
+}
+
+/// One row of a two-column grid for a number that may be absent: a checkbox
+/// that turns it on at its default, the number while on, and a hint while
+/// off. Returns whether it changed.
+pub fn optional_number_row(ui: &mut Ui, label: &str, value: &mut Option<f64>, how: OptionalNumber) -> bool {
+    let l = ui.label(label);
+    let mut changed = false;
+    ui.horizontal(|ui| {
+        let mut on = value.is_some();
+        if ui.checkbox(&mut on, how.toggle).labelled_by(l.id).changed() {
+            *value = on.then_some(how.default);
+            changed = true;
+        }
+        if let Some(v) = value
+            && ui
+                .add(DragValue::new(v).speed(how.speed).range(how.range).suffix(how.suffix))
+                .labelled_by(l.id)
+                .changed()
+        {
+            changed = true;
+        }
+        if value.is_none() {
+            ui.weak(how.absent);
+        }
+    });
+    ui.end_row();
+    changed
+}
+
 /// A point as two numbers in one row.
 pub fn point_row(ui: &mut Ui, label: &str, p: &mut [f64; 2], speed: f64) -> bool {
     let l = ui.label(label);

@@ -1,7 +1,7 @@
 use egui::{ComboBox, Grid, Ui};
 use quakesway_sim::scenario::{FurnitureKind, Scenario};
 
-use super::fields::{number_row, point_row, set_label, text_row};
+use super::fields::{OptionalNumber, number_row, optional_number_row, point_row, set_label, text_row};
 use super::operator_properties::operator_ui;
 use crate::editor::EditorApp;
 use crate::editor::document::{Document, ItemId};
@@ -69,47 +69,29 @@ fn scenario_ui(ui: &mut Ui, doc: &mut Document) -> Option<String> {
         if number_row(ui, "Time step", &mut s.dt_secs, 1e-5, 1e-6..=0.01, " s") {
             changed = Some(set_label("time step", ""));
         }
-        let l = ui.label("Coarse step");
-        ui.horizontal(|ui| {
-            // docs/step-control.md: off is the fixed step of MODEL.md §6.
-            let mut on = s.coarse_dt_secs.is_some();
-            if ui.checkbox(&mut on, "step control").labelled_by(l.id).changed() {
-                s.coarse_dt_secs = on.then_some(Scenario::RECOMMENDED_COARSE_DT_SECS);
-                changed = Some(set_label("coarse step", ""));
-            }
-            if let Some(c) = &mut s.coarse_dt_secs
-                && ui
-                    .add(egui::DragValue::new(c).speed(1e-4).range(1e-5..=0.01).suffix(" s"))
-                    .labelled_by(l.id)
-                    .changed()
-            {
-                changed = Some(set_label("coarse step", ""));
-            }
-            if s.coarse_dt_secs.is_none() {
-                ui.weak("(the time step throughout)");
-            }
-        });
-        ui.end_row();
-        let l = ui.label("Duration");
-        ui.horizontal(|ui| {
-            let mut fixed = s.duration_secs.is_some();
-            if ui.checkbox(&mut fixed, "fixed").labelled_by(l.id).changed() {
-                s.duration_secs = fixed.then_some(10.0);
-                changed = Some(set_label("duration", ""));
-            }
-            if let Some(d) = &mut s.duration_secs
-                && ui
-                    .add(egui::DragValue::new(d).speed(0.5).range(0.01..=100_000.0).suffix(" s"))
-                    .labelled_by(l.id)
-                    .changed()
-            {
-                changed = Some(set_label("duration", ""));
-            }
-            if s.duration_secs.is_none() {
-                ui.weak("(the ground motion's length)");
-            }
-        });
-        ui.end_row();
+        // docs/step-control.md: off is the fixed step of MODEL.md §6.
+        let coarse = OptionalNumber {
+            toggle: "step control",
+            default: Scenario::RECOMMENDED_COARSE_DT_SECS,
+            speed: 1e-4,
+            range: 1e-5..=0.01,
+            suffix: " s",
+            absent: "(the time step throughout)",
+        };
+        if optional_number_row(ui, "Coarse step", &mut s.coarse_dt_secs, coarse) {
+            changed = Some(set_label("coarse step", ""));
+        }
+        let duration = OptionalNumber {
+            toggle: "fixed",
+            default: 10.0,
+            speed: 0.5,
+            range: 0.01..=100_000.0,
+            suffix: " s",
+            absent: "(the ground motion's length)",
+        };
+        if optional_number_row(ui, "Duration", &mut s.duration_secs, duration) {
+            changed = Some(set_label("duration", ""));
+        }
         if number_row(ui, "Output rate", &mut s.output_rate_hz, 1.0, 1.0..=10_000.0, " Hz") {
             changed = Some(set_label("output rate", ""));
         }

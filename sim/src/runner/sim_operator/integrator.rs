@@ -36,17 +36,9 @@ impl SimOperator {
             &generalised,
         );
         self.control = rates.control;
-        let dt = ctx.dt_secs;
-        self.state.cop_velocity_m_s += rates.cop_m_s2 * dt;
-        self.state.cop_m += self.state.cop_velocity_m_s * dt;
-        for plane in Plane::ALL {
-            let [a1, a2] = rates.angular_rad_s2[plane.index()];
-            let p = self.state.plane_mut(plane);
-            p.theta1_rate_rad_s += a1 * dt;
-            p.theta2_rate_rad_s += a2 * dt;
-            p.theta1_rad += p.theta1_rate_rad_s * dt;
-            p.theta2_rad += p.theta2_rate_rad_s * dt;
-        }
+        // Velocities first, then positions with the new velocities.
+        kick(&mut self.state, &rates, ctx.dt_secs);
+        drift(&mut self.state, ctx.dt_secs);
     }
 
     /// One step of Heun's method (the explicit trapezoidal rule) over a
@@ -59,17 +51,10 @@ impl SimOperator {
         let none = [[0.0; 3]; 2];
         let start = self.state.clone();
         let r0 = self.rates(ctx, &start, &self.trig, &self.reference, ctx.floor_m_s2, &none);
+        // The predictor, explicit Euler: positions with the old velocities.
         let mut end = start.clone();
-        end.cop_m += start.cop_velocity_m_s * h;
-        end.cop_velocity_m_s += r0.cop_m_s2 * h;
-        for plane in Plane::ALL {
-            let [a1, a2] = r0.angular_rad_s2[plane.index()];
-            let p = end.plane_mut(plane);
-            p.theta1_rad += p.theta1_rate_rad_s * h;
-            p.theta2_rad += p.theta2_rate_rad_s * h;
-            p.theta1_rate_rad_s += a1 * h;
-            p.theta2_rate_rad_s += a2 * h;
-        }
+        drift(&mut end, h);
+        kick(&mut end, &r0, h);
         // The reference moves on at its speed over the step.
         let reference = RouteReference {
             position_m: self.reference.position_m + self.reference.velocity_m_s * h,
@@ -102,13 +87,7 @@ impl SimOperator {
     pub(super) fn shift_velocities(&mut self, ctx: &StepContext, secs: f64) {
         let none = [[0.0; 3]; 2];
         let r = self.rates(ctx, &self.state, &self.trig, &self.reference, ctx.floor_m_s2, &none);
-        self.state.cop_velocity_m_s += r.cop_m_s2 * secs;
-        for plane in Plane::ALL {
-            let [a1, a2] = r.angular_rad_s2[plane.index()];
-            let p = self.state.plane_mut(plane);
-            p.theta1_rate_rad_s += a1 * secs;
-            p.theta2_rate_rad_s += a2 * secs;
-        }
+        kick(&mut self.state, &r, secs);
     }
 
     /// MODEL.md §2.1-2.3 and §3.1: the accelerations of `state` under the
@@ -184,5 +163,26 @@ impl SimOperator {
             rates.angular_rad_s2[i] = [a.theta1_rad_s2, a.theta2_rad_s2];
         }
         rates
+    }
+}
+
+/// Moves every velocity on by `secs` at the accelerations `rates`.
+fn kick(state: &mut OperatorState, rates: &Rates, secs: f64) {
+    state.cop_velocity_m_s += rates.cop_m_s2 * secs;
+    for plane in Plane::ALL {
+        let [a1, a2] = rates.angular_rad_s2[plane.index()];
+        let p = state.plane_mut(plane);
+        p.theta1_rate_rad_s += a1 * secs;
+        p.theta2_rate_rad_s += a2 * secs;
+    }
+}
+
+/// Moves every position on by `secs` at the velocities of `state`.
+fn drift(state: &mut OperatorState, secs: f64) {
+    state.cop_m += state.cop_velocity_m_s * secs;
+    for plane in Plane::ALL {
+        let p = state.plane_mut(plane);
+        p.theta1_rad += p.theta1_rate_rad_s * secs;
+        p.theta2_rad += p.theta2_rate_rad_s * secs;
     }
 }
