@@ -196,9 +196,17 @@ impl Simulation {
             return;
         }
 
-        let window_steps = self.control.steps_per_coarse().min(self.steps_total - self.step);
         // Under step control, the start of a window is where the steps are chosen.
         let choosing = !fixed && window_start;
+        let window_steps = if choosing && self.at_rest == self.operators.len() {
+            // Every body has come to rest and is frozen (MODEL.md §3.4):
+            // nothing changes any more, so one step reaches the next frame.
+            // Frames are whole windows apart, so that is a window start too.
+            self.steps_per_frame - self.step % self.steps_per_frame
+        } else {
+            self.control.steps_per_coarse()
+        }
+        .min(self.steps_total - self.step);
         if choosing {
             self.control.choose(
                 &self.operators,
