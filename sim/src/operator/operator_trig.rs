@@ -28,12 +28,14 @@ impl PlaneTrig {
 /// both planes' angles. A step evaluates the equations at the state the
 /// last step's particle positions were computed for, so computing these
 /// once per state saves half the trigonometry of the hot path.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub struct OperatorTrig {
     /// `e_f = (cos ψ, sin ψ)`.
     pub forward: DVec2,
     /// Sagittal then frontal.
     pub planes: [PlaneTrig; 2],
+    /// The heading `forward` is of, rad.
+    heading_rad: f64,
 }
 
 impl OperatorTrig {
@@ -42,7 +44,20 @@ impl OperatorTrig {
         Self {
             forward: state.forward(),
             planes: [PlaneTrig::of(&state.sagittal), PlaneTrig::of(&state.frontal)],
+            heading_rad: state.heading_rad,
         }
+    }
+
+    /// Makes this the trigonometry of `state`, keeping the heading's axes
+    /// when the heading has not changed: a standing operator never turns and
+    /// a walking one seldom, so this saves a fifth of the hot path's
+    /// trigonometry. The same heading gives the same axes bit for bit.
+    pub fn update(&mut self, state: &OperatorState) {
+        if state.heading_rad.to_bits() != self.heading_rad.to_bits() {
+            self.forward = state.forward();
+            self.heading_rad = state.heading_rad;
+        }
+        self.planes = [PlaneTrig::of(&state.sagittal), PlaneTrig::of(&state.frontal)];
     }
 
     /// `e_l = (−sin ψ, cos ψ)`.

@@ -173,7 +173,7 @@ impl SimOperator {
 
     /// Recomputes what depends on the state: its trigonometry and the particles.
     fn update_geometry(&mut self) {
-        self.trig = OperatorTrig::of(&self.state);
+        self.trig.update(&self.state);
         self.geometry = ParticleKinematics::of(&ParticleGeometry::with_trig(&self.body, &self.state, &self.trig));
     }
 

@@ -60,7 +60,10 @@ impl SimOperator {
             position_m: self.reference.position_m + self.reference.velocity_m_s * h,
             velocity_m_s: self.reference.velocity_m_s,
         };
-        let r1 = self.rates(ctx, &end, &OperatorTrig::of(&end), &reference, floor_end_m_s2, &none);
+        // The heading turns only between steps, so `end` keeps this one's axes.
+        let mut end_trig = self.trig;
+        end_trig.update(&end);
+        let r1 = self.rates(ctx, &end, &end_trig, &reference, floor_end_m_s2, &none);
         self.control = r0.control;
         let half = 0.5 * h;
         self.state.cop_m = start.cop_m + (start.cop_velocity_m_s + end.cop_velocity_m_s) * half;
