@@ -3,7 +3,10 @@ use crate::scenario::ResolvedScenario;
 
 /// Where a run's output goes: a recording, a file, the editor. The runner
 /// calls `begin` once, then `event` and `frame` as the run goes, then `end`.
-pub trait FrameSink {
+///
+/// `Send`, because a large crowd's run goes on on a worker of its thread
+/// pool (see [`super::Simulation::run`]).
+pub trait FrameSink: Send {
     /// Before the first step, with everything static about the run.
     fn begin(&mut self, _scenario: &ResolvedScenario) {}
 

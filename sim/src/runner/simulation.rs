@@ -52,7 +52,7 @@ pub struct Simulation {
 impl Simulation {
     /// Operators advanced in parallel from this many on; below it the
     /// threads cost more than they save.
-    pub const PARALLEL_MIN_OPERATORS: usize = 256;
+    pub const PARALLEL_MIN_OPERATORS: usize = 64;
 
     /// A simulation of a resolved scenario at time 0.
     pub fn new(scenario: Arc<ResolvedScenario>) -> Result<Self, ControlError> {
@@ -302,12 +302,11 @@ impl Simulation {
             *events = op.advance(ctx, &forces.applied_n[i], touches[i]);
             *body = op.contact_body();
         };
-        // A one-thread pool would only add a hand-over per step.
         let threads = self
             .pool
             .as_ref()
             .map_or_else(rayon::current_num_threads, |p| p.current_num_threads());
-        if advancing >= Self::PARALLEL_MIN_OPERATORS && threads > 1 {
+        if self.parallel_with(threads, advancing) {
             let operators = &mut self.operators;
             let step_events = &mut self.step_events;
             let bodies = &mut self.bodies;
@@ -336,6 +335,31 @@ impl Simulation {
     /// Runs to the end (or until `keep_going` returns false, checked every
     /// `check_every` steps), and returns the summary.
     pub fn run(
+        &mut self,
+        sink: &mut dyn FrameSink,
+        check_every: u64,
+        keep_going: impl FnMut(&Self) -> bool + Send,
+    ) -> Summary {
+        // A crowd advanced in parallel runs its whole loop on a worker of its
+        // pool: each step's parallel part then starts from a worker, whose
+        // partner steals half of it, instead of this thread handing every step
+        // to the pool and sleeping until it is done. On 2 cores of a VM that
+        // took a fifth off a 1000-operator crowd's time (BENCHMARKS.md).
+        match self.pool.clone() {
+            Some(pool) if self.parallel_with(pool.current_num_threads(), self.operators.len()) => {
+                pool.install(|| self.run_here(sink, check_every, keep_going))
+            }
+            _ => self.run_here(sink, check_every, keep_going),
+        }
+    }
+
+    /// Whether `advancing` operators are advanced in parallel on `threads`
+    /// threads: a one-thread pool would only add a hand-over per step.
+    fn parallel_with(&self, threads: usize, advancing: usize) -> bool {
+        advancing >= Self::PARALLEL_MIN_OPERATORS && threads > 1
+    }
+
+    fn run_here(
         &mut self,
         sink: &mut dyn FrameSink,
         check_every: u64,

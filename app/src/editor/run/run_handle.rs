@@ -23,7 +23,7 @@ impl RunHandle {
 
     /// Starts `request` on a thread named `quakesway-run`. `repaint` is
     /// called whenever the worker has news, to wake the UI.
-    pub fn spawn(request: RunRequest, repaint: impl Fn() + Send + 'static) -> std::io::Result<Self> {
+    pub fn spawn(request: RunRequest, repaint: impl Fn() + Send + Sync + 'static) -> std::io::Result<Self> {
         let (command_tx, command_rx) = bounded(Self::COMMAND_CAPACITY);
         let (message_tx, message_rx) = bounded(Self::MESSAGE_CAPACITY);
         let thread = std::thread::Builder::new()

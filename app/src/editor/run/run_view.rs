@@ -93,7 +93,7 @@ impl Default for RunView {
 
 impl RunView {
     /// Starts a run; any previous run is shut down first.
-    pub fn start(&mut self, request: RunRequest, repaint: impl Fn() + Send + 'static) {
+    pub fn start(&mut self, request: RunRequest, repaint: impl Fn() + Send + Sync + 'static) {
         self.handle = None;
         self.live_frame = None;
         self.progress = None;

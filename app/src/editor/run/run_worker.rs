@@ -24,7 +24,7 @@ pub(super) fn run_worker(
     request: RunRequest,
     commands: &Receiver<Command>,
     messages: &Sender<WorkerMessage>,
-    repaint: &(dyn Fn() + Send),
+    repaint: &(dyn Fn() + Send + Sync),
 ) {
     let outcome = run(request, commands, messages, repaint);
     let message = match outcome {
@@ -42,7 +42,7 @@ fn run(
     request: RunRequest,
     commands: &Receiver<Command>,
     messages: &Sender<WorkerMessage>,
-    repaint: &(dyn Fn() + Send),
+    repaint: &(dyn Fn() + Send + Sync),
 ) -> anyhow::Result<Option<RunResult>> {
     let scenario = Arc::new(ResolvedScenario::resolve(request.scenario, &request.path)?);
     let mut sim = Simulation::new(scenario.clone()).context("cannot build the balance controllers")?;
@@ -145,7 +145,7 @@ pub fn copy_atomically(from: &Path, to: &Path) -> anyhow::Result<()> {
 struct Control<'a> {
     commands: &'a Receiver<Command>,
     messages: &'a Sender<WorkerMessage>,
-    repaint: &'a (dyn Fn() + Send),
+    repaint: &'a (dyn Fn() + Send + Sync),
     started: Instant,
     paused_for: Duration,
     last_progress: Instant,
@@ -226,7 +226,7 @@ impl Control<'_> {
 struct EditorSink<'a> {
     frames: FrameStore,
     messages: &'a Sender<WorkerMessage>,
-    repaint: &'a (dyn Fn() + Send),
+    repaint: &'a (dyn Fn() + Send + Sync),
     last_snapshot: Option<Instant>,
 }
 
