@@ -215,6 +215,8 @@ fn save_and_reload_give_the_same_bytes() {
     assert!(h.state().is_dirty());
     h.key_press_modifiers(Modifiers::COMMAND, Key::S);
     h.run();
+    // The room is a layout file of its own: the save asks before writing it.
+    click_button(&mut h, "Update shared layout");
     assert!(!h.state().is_dirty(), "{:?}", h.state().error());
     assert!(!h.state().window_title().contains('*'));
     // Only the room changed: the scenario file keeps its bytes and comments.
@@ -276,6 +278,64 @@ fn save_and_reload_give_the_same_bytes() {
         LayoutSource::File("../layouts/room-copy.ron".to_owned())
     );
     assert_eq!(std::fs::read(&room).unwrap(), std::fs::read(&layout_path).unwrap());
+}
+
+#[test]
+fn a_changed_shared_layout_is_written_only_when_the_user_says_so() {
+    let dir = tempfile::tempdir().unwrap();
+    let scenario_path = copy_control_room(dir.path());
+    // A second scenario on the same room, as shipped.
+    let other = dir.path().join("scenarios/console-impact.ron");
+    std::fs::copy(repo().join("scenarios/console-impact.ron"), &other).unwrap();
+    let layout_path = dir.path().join("layouts/main-control-room.ron");
+    let shared = std::fs::read(&layout_path).unwrap();
+    let original_scenario = std::fs::read(&scenario_path).unwrap();
+    let mut h = harness(Some(scenario_path.clone()));
+    h.run();
+
+    click_button(&mut h, "Desk");
+    let p = floor(&h, 15.0, 6.0);
+    click_at(&mut h, p);
+    h.key_press_modifiers(Modifiers::COMMAND, Key::S);
+    h.run();
+    assert!(
+        h.query_by_label_contains("These scenarios use it too: console-impact.ron")
+            .is_some(),
+        "the question names the other scenario"
+    );
+    assert_eq!(
+        std::fs::read(&layout_path).unwrap(),
+        shared,
+        "nothing written while asking"
+    );
+    click_button(&mut h, "Cancel");
+    assert!(h.state().is_dirty(), "Cancel saves nothing");
+    assert_eq!(std::fs::read(&layout_path).unwrap(), shared);
+    assert_eq!(std::fs::read(&scenario_path).unwrap(), original_scenario);
+
+    // Save the room as a new file: the shared one keeps every byte.
+    h.key_press_modifiers(Modifiers::COMMAND, Key::S);
+    h.run();
+    click_button(&mut h, "Save layout as…");
+    type_into(&mut h, "File name", "room-b.ron");
+    click_button(&mut h, "Save");
+    assert!(h.state().error().is_none(), "{:?}", h.state().error());
+    assert!(!h.state().is_dirty());
+    assert_eq!(
+        std::fs::read(&layout_path).unwrap(),
+        shared,
+        "the shared layout is untouched"
+    );
+    let room_b = std::fs::read_to_string(dir.path().join("layouts/room-b.ron")).unwrap();
+    assert!(room_b.contains("name: \"desk-1\""), "{room_b}");
+    let text = std::fs::read_to_string(&scenario_path).unwrap();
+    let saved: Scenario = parse_document(&text, DocumentFormat::Ron, &scenario_path).unwrap();
+    assert_eq!(saved.layout, LayoutSource::File("../layouts/room-b.ron".to_owned()));
+    let other_text = std::fs::read_to_string(&other).unwrap();
+    assert!(
+        other_text.contains("main-control-room.ron"),
+        "the other scenario is not touched"
+    );
 }
 
 /// A scenario of `duration` simulated seconds on a still floor, in `dir`.

@@ -5,9 +5,9 @@ use std::path::{Path, PathBuf};
 
 use glam::DVec2;
 
-use super::{EditorApp, PendingAction, SideTab, new_document};
+use super::{EditorApp, LayoutAnswer, LayoutQuestion, PendingAction, SideTab, new_document};
 use crate::editor::document::{Document, Selection, items_label};
-use crate::editor::files::{DialogPurpose, DocumentFiles, FileDialog, Opened, normalised};
+use crate::editor::files::{DialogPurpose, DocumentFiles, FileDialog, LayoutWrite, Opened, Saved, normalised};
 use crate::editor::run::{Command, RunOptions, RunRequest, export_files};
 
 impl EditorApp {
@@ -198,10 +198,45 @@ impl EditorApp {
         }
     }
 
-    /// Saves the scenario (and a changed layout file) to `path`.
+    /// Saves the scenario to `path`. When the room changed and lives in a
+    /// layout file of its own, nothing is written yet: the user is asked
+    /// whether to update that shared file or save the room as a new one.
     pub fn save_to(&mut self, path: &Path) -> bool {
-        match self.files.save_scenario(&mut self.doc, path) {
-            Ok(()) => {
+        self.save_with(path, LayoutWrite::Ask)
+    }
+
+    /// The answer to the shared-layout question of a stopped save.
+    pub fn answer_layout_question(&mut self, answer: LayoutAnswer) {
+        let Some(question) = self.layout_question.take() else {
+            return;
+        };
+        match answer {
+            LayoutAnswer::UpdateShared => {
+                if self.save_with(&question.scenario_path, LayoutWrite::Update)
+                    && let Some(action) = self.pending.take()
+                {
+                    self.perform(action);
+                }
+            }
+            LayoutAnswer::SaveAs => {
+                self.then_save_scenario = Some(question.scenario_path);
+                self.open_dialog(DialogPurpose::SaveLayoutAs);
+            }
+            LayoutAnswer::Cancel => {}
+        }
+    }
+
+    fn save_with(&mut self, path: &Path, layout: LayoutWrite) -> bool {
+        match self.files.save_scenario(&mut self.doc, path, layout) {
+            Ok(Saved::LayoutChanged { layout_path, users }) => {
+                self.layout_question = Some(LayoutQuestion {
+                    scenario_path: path.to_owned(),
+                    layout_path,
+                    users,
+                });
+                false
+            }
+            Ok(Saved::Done) => {
                 self.error = None;
                 self.notice = Some(format!("Saved {}", path.display()));
                 self.settings.note_recent(&normalised(path));
@@ -273,7 +308,14 @@ impl EditorApp {
                 }
             }
             DialogPurpose::SaveLayoutAs => {
-                self.save_layout_to(&path);
+                // From the shared-layout question: the scenario follows its room.
+                if self.save_layout_to(&path)
+                    && let Some(scenario) = self.then_save_scenario.take()
+                    && self.save_to(&scenario)
+                    && let Some(action) = self.pending.take()
+                {
+                    self.perform(action);
+                }
             }
             DialogPurpose::ChooseRecord => self.add_record_file(&path),
             DialogPurpose::ExportFolder => self.export_results(&path),

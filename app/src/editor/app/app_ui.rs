@@ -77,7 +77,10 @@ impl EditorApp {
         if let Some(dialog) = &mut self.dialog {
             match dialog.ui(ctx) {
                 DialogOutcome::Open => {}
-                DialogOutcome::Cancelled => self.dialog = None,
+                DialogOutcome::Cancelled => {
+                    self.dialog = None;
+                    self.then_save_scenario = None;
+                }
                 DialogOutcome::Chosen(purpose, path) => {
                     self.dialog = None;
                     self.dialog_chose(purpose, path);
@@ -85,6 +88,13 @@ impl EditorApp {
             }
         }
         if self.dialog.is_none()
+            && let Some(question) = &self.layout_question
+            && let Some(answer) = question.ui(ctx)
+        {
+            self.answer_layout_question(answer);
+        }
+        if self.dialog.is_none()
+            && self.layout_question.is_none()
             && let Some(action) = self.pending.clone()
         {
             let mut answer = None;

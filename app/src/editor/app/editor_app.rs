@@ -3,7 +3,7 @@ use std::path::{Path, PathBuf};
 use egui::Pos2;
 use glam::DVec2;
 
-use super::{PendingAction, ScreenshotRequest, SideTab, new_document};
+use super::{LayoutQuestion, PendingAction, ScreenshotRequest, SideTab, new_document};
 use crate::editor::document::{ClipItem, Document, History, LiveCheck, Selection};
 use crate::editor::files::{DocumentFiles, EditorSettings, FileDialog};
 use crate::editor::motion::MotionPreview;
@@ -45,6 +45,10 @@ pub struct EditorApp {
     pub(crate) tab: SideTab,
     pub(crate) dialog: Option<FileDialog>,
     pub(crate) pending: Option<PendingAction>,
+    /// A save waiting for the user to say what to do with a changed shared layout.
+    pub(crate) layout_question: Option<LayoutQuestion>,
+    /// The scenario to save once "Save layout as…" has saved the room.
+    pub(crate) then_save_scenario: Option<PathBuf>,
     /// An error for the user, naming file, field and problem.
     pub(crate) error: Option<String>,
     /// A passing note: saved, exported, and so on.
@@ -91,6 +95,8 @@ impl EditorApp {
             tab: SideTab::Properties,
             dialog: None,
             pending: None,
+            layout_question: None,
+            then_save_scenario: None,
             error: None,
             notice: None,
             settings,

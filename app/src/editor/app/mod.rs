@@ -4,12 +4,14 @@ mod actions;
 mod app_ui;
 mod editor_app;
 mod launch;
+mod layout_question;
 mod new_document;
 mod screenshot_request;
 mod shortcuts;
 
 pub use editor_app::{EditorApp, EditorOptions};
 pub use launch::run_editor;
+pub use layout_question::{LayoutAnswer, LayoutQuestion};
 pub use new_document::new_document;
 pub use screenshot_request::{ScreenshotRequest, save_png};
 

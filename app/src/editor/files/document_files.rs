@@ -6,6 +6,7 @@ use quakesway_sim::scenario::{
 };
 
 use super::relative_path::{normalised, relative_path};
+use super::{LayoutWrite, Saved};
 use crate::editor::document::Document;
 use crate::output::write_atomically;
 
@@ -105,11 +106,17 @@ impl DocumentFiles {
         self.layout_path = Some(layout_path);
     }
 
-    /// Saves the scenario to `path`, and its layout file when the room changed.
-    pub fn save_scenario(&mut self, doc: &mut Document, path: &Path) -> anyhow::Result<()> {
+    /// Saves the scenario to `path`. A layout file of its own is written only
+    /// when the room changed and `layout` is [`LayoutWrite::Update`]; with
+    /// [`LayoutWrite::Ask`] a changed room writes nothing and says so.
+    pub fn save_scenario(&mut self, doc: &mut Document, path: &Path, layout: LayoutWrite) -> anyhow::Result<Saved> {
         let path = normalised(path);
         let dir = path.parent().unwrap_or(Path::new(".")).to_owned();
         if let Some(layout_path) = self.layout_path.clone() {
+            if layout == LayoutWrite::Ask && self.layout_changed(&doc.layout, &layout_path) {
+                let users = scenarios_using(&dir, &layout_path, &path);
+                return Ok(Saved::LayoutChanged { layout_path, users });
+            }
             // The scenario refers to its room relative to itself.
             doc.scenario.layout = LayoutSource::File(relative_path(&dir, &layout_path));
             self.write_layout(&doc.layout, &layout_path)?;
@@ -123,7 +130,7 @@ impl DocumentFiles {
         self.scenario_text = Some((scenario, text));
         self.scenario_path = Some(path);
         self.saved = Some(doc.clone());
-        Ok(())
+        Ok(Saved::Done)
     }
 
     /// Saves the room on its own to `path`, and makes the scenario use that
@@ -147,11 +154,13 @@ impl DocumentFiles {
         self.layout_text = None;
     }
 
+    /// Whether writing `layout` to `path` would change the file.
+    fn layout_changed(&self, layout: &Layout, path: &Path) -> bool {
+        !matches!(&self.layout_text, Some((original, _)) if original == layout && path.exists())
+    }
+
     fn write_layout(&mut self, layout: &Layout, path: &Path) -> anyhow::Result<()> {
-        if let Some((original, _)) = &self.layout_text
-            && original == layout
-            && path.exists()
-        {
+        if !self.layout_changed(layout, path) {
             // Unchanged: leave the file, comments and all.
             return Ok(());
         }
@@ -160,6 +169,33 @@ impl DocumentFiles {
         self.layout_text = Some((layout.clone(), text));
         Ok(())
     }
+}
+
+/// The scenario files in `dir`, other than `except`, whose room is the
+/// layout file `layout_path`. Files that cannot be read or parsed are passed
+/// over: this only names users for the question, it decides nothing.
+fn scenarios_using(dir: &Path, layout_path: &Path, except: &Path) -> Vec<PathBuf> {
+    let Ok(entries) = std::fs::read_dir(dir) else {
+        return Vec::new();
+    };
+    let mut users: Vec<PathBuf> = entries
+        .filter_map(Result::ok)
+        .map(|e| normalised(&e.path()))
+        .filter(|p| p != except && matches!(p.extension().and_then(|e| e.to_str()), Some("ron" | "json")))
+        .filter(|p| {
+            let format = DocumentFormat::of_path(p);
+            let Ok(text) = read_text(p) else { return false };
+            if DocumentKind::detect(&text, format) != DocumentKind::Scenario {
+                return false;
+            }
+            match parse_document::<Scenario>(&text, format, p).map(|s| s.layout) {
+                Ok(LayoutSource::File(file)) => normalised(&dir.join(file)) == layout_path,
+                _ => false,
+            }
+        })
+        .collect();
+    users.sort();
+    users
 }
 
 #[cfg(test)]
@@ -171,6 +207,7 @@ mod tests {
 
     use super::{DocumentFiles, Opened};
     use crate::editor::document::Document;
+    use crate::editor::files::LayoutWrite;
 
     #[test]
     fn a_changed_body_and_an_inline_room_survive_save_and_reload_byte_for_byte() {
@@ -192,7 +229,7 @@ mod tests {
         let mut doc = Document::new(scenario, Layout::open_floor([6.0, 5.0]));
         let mut files = DocumentFiles::unsaved();
         let path = dir.path().join("s.ron");
-        files.save_scenario(&mut doc, &path).unwrap();
+        files.save_scenario(&mut doc, &path, LayoutWrite::Ask).unwrap();
         let bytes = std::fs::read(&path).unwrap();
         let text = String::from_utf8(bytes.clone()).unwrap();
         assert!(text.contains("step_out_m: 0.45"), "{text}");
@@ -202,7 +239,7 @@ mod tests {
         };
         assert_eq!(*reloaded, doc);
         let mut reloaded = *reloaded;
-        files2.save_scenario(&mut reloaded, &path).unwrap();
+        files2.save_scenario(&mut reloaded, &path, LayoutWrite::Ask).unwrap();
         assert_eq!(std::fs::read(&path).unwrap(), bytes);
         assert_eq!(
             write_document(&reloaded.scenario_for_save(), DocumentFormat::Ron).as_bytes(),
