@@ -317,6 +317,21 @@ fn a_changed_shared_layout_is_written_only_when_the_user_says_so() {
     h.key_press_modifiers(Modifiers::COMMAND, Key::S);
     h.run();
     click_button(&mut h, "Save layout as…");
+    assert!(
+        h.query_all_by_value("control-room-evacuation-room.ron")
+            .next()
+            .is_some(),
+        "a new file is proposed, not the shared one"
+    );
+    // Typing the shared file's name asks before replacing it; Keep it keeps it.
+    type_into(&mut h, "File name", "main-control-room.ron");
+    click_button(&mut h, "Save");
+    assert!(
+        h.query_by_label_contains("main-control-room.ron already exists")
+            .is_some()
+    );
+    click_button(&mut h, "Keep it");
+    assert_eq!(std::fs::read(&layout_path).unwrap(), shared);
     type_into(&mut h, "File name", "room-b.ron");
     click_button(&mut h, "Save");
     assert!(h.state().error().is_none(), "{:?}", h.state().error());

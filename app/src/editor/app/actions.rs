@@ -280,12 +280,19 @@ impl EditorApp {
                     .as_deref()
                     .and_then(Path::parent)
                     .map_or(base, Path::to_owned);
-                let name = self
-                    .files
-                    .layout_path
-                    .as_deref()
-                    .and_then(Path::file_name)
-                    .map_or_else(|| "layout.ron".to_owned(), |n| n.to_string_lossy().into_owned());
+                let name = match (&self.then_save_scenario, self.files.layout_path.as_deref()) {
+                    // From the shared-layout question: a new file, never the shared one.
+                    (Some(scenario), _) => format!(
+                        "{}-room.ron",
+                        scenario
+                            .file_stem()
+                            .map_or_else(|| "scenario".into(), |s| s.to_string_lossy())
+                    ),
+                    (None, Some(layout)) => layout
+                        .file_name()
+                        .map_or_else(|| "layout.ron".to_owned(), |n| n.to_string_lossy().into_owned()),
+                    (None, None) => "layout.ron".to_owned(),
+                };
                 (folder, name)
             }
             DialogPurpose::SaveRecording => (base, "run.rrd".to_owned()),

@@ -77,6 +77,8 @@ pub struct FileDialog {
     file_name: String,
     entries: Vec<(String, bool)>,
     error: Option<String>,
+    /// An existing file a save would replace, waiting for the user to say so.
+    replace: Option<PathBuf>,
 }
 
 impl FileDialog {
@@ -90,6 +92,7 @@ impl FileDialog {
             file_name: file_name.to_owned(),
             entries: Vec::new(),
             error: None,
+            replace: None,
         };
         dialog.refresh();
         dialog
@@ -149,6 +152,10 @@ impl FileDialog {
     /// Draws the dialog; returns what the user decided.
     pub fn ui(&mut self, ctx: &egui::Context) -> DialogOutcome {
         let mut outcome = DialogOutcome::Open;
+        // A changed name or folder asks again.
+        if self.replace.is_some() && self.replace != self.chosen_path() {
+            self.replace = None;
+        }
         let response = Modal::new(Id::unique("file dialog")).show(ctx, |ui| {
             ui.set_width(520.0);
             ui.heading(self.purpose.title());
@@ -210,6 +217,23 @@ impl FileDialog {
             if let Some(error) = &self.error {
                 ui.colored_label(ui.visuals().error_fg_color, RichText::new(error));
             }
+            if let Some(path) = self.replace.clone() {
+                let name = path
+                    .file_name()
+                    .map_or_else(String::new, |n| n.to_string_lossy().into_owned());
+                ui.colored_label(
+                    ui.visuals().warn_fg_color,
+                    format!("{name} already exists. Replace it? Its contents will be lost."),
+                );
+                ui.horizontal(|ui| {
+                    if ui.button("Replace").clicked() {
+                        outcome = DialogOutcome::Chosen(self.purpose, path);
+                    }
+                    if ui.button("Keep it").clicked() {
+                        self.replace = None;
+                    }
+                });
+            }
             ui.horizontal(|ui| {
                 let verb = if self.purpose.picks_folder() {
                     "Choose this folder"
@@ -231,6 +255,8 @@ impl FileDialog {
                     Some(path) if !self.purpose.saves() && !path.exists() => {
                         self.error = Some(format!("{} does not exist", path.display()));
                     }
+                    // Nothing is replaced without being asked.
+                    Some(path) if self.purpose.saves() && path.exists() => self.replace = Some(path),
                     Some(path) => outcome = DialogOutcome::Chosen(self.purpose, path),
                     None => self.error = Some("type a file name".to_owned()),
                 }

@@ -118,7 +118,7 @@ fn scenario_ui(ui: &mut Ui, doc: &mut Document) -> Option<String> {
     ui.weak(if doc.layout_is_inline() {
         "The room is stored inside the scenario file. File → Save layout as… makes it a file of its own that other scenarios can use."
     } else {
-        "The room is its own layout file, saved with the scenario when it changes."
+        "The room is its own layout file, which other scenarios may share: saving a changed room asks first."
     });
     changed
 }
