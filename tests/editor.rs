@@ -497,6 +497,30 @@ fn a_completed_run_writes_its_results_and_can_be_scrubbed() {
         serde_json::from_str(&std::fs::read_to_string(export.join("summary.json")).unwrap()).unwrap();
     assert_eq!(summary["operators"][1]["name"], "b");
 
+    // A folder typed without Enter is the one exported to.
+    let typed = dir.path().join("typed");
+    click_button(&mut h, "Export results…");
+    type_into(&mut h, "Folder", typed.to_str().unwrap());
+    click_button(&mut h, "Choose this folder");
+    assert!(typed.join("summary.json").is_file(), "exported to the typed folder");
+    // Results already there are replaced only when the user says so.
+    std::fs::write(export.join("summary.json"), "earlier results").unwrap();
+    click_button(&mut h, "Export results…");
+    type_into(&mut h, "Folder", export.to_str().unwrap());
+    click_button(&mut h, "Choose this folder");
+    assert!(h.query_by_label_contains("holds results already").is_some());
+    click_button(&mut h, "Keep them");
+    assert_eq!(
+        std::fs::read_to_string(export.join("summary.json")).unwrap(),
+        "earlier results"
+    );
+    click_button(&mut h, "Choose this folder");
+    click_button(&mut h, "Replace");
+    assert_ne!(
+        std::fs::read_to_string(export.join("summary.json")).unwrap(),
+        "earlier results"
+    );
+
     click_button(&mut h, "Results");
     assert_eq!(h.query_all_by_label("stood").count(), 2, "both operators stood");
     // Scrub back to the start with the frame buttons.

@@ -42,6 +42,18 @@ impl DialogPurpose {
         self == Self::ExportFolder
     }
 
+    /// Whether choosing `path` would replace something already there: a file
+    /// a save writes over, or the results an export writes over.
+    fn would_replace(self, path: &Path) -> bool {
+        match self {
+            Self::SaveScenarioAs | Self::SaveLayoutAs | Self::SaveRecording => path.exists(),
+            Self::ExportFolder => ["summary.json", "timeseries.csv", "run.rrd"]
+                .iter()
+                .any(|name| path.join(name).exists()),
+            Self::Open | Self::OpenLayout | Self::ChooseRecord => false,
+        }
+    }
+
     fn shows(self, path: &Path) -> bool {
         let ext = path
             .extension()
@@ -134,7 +146,13 @@ impl FileDialog {
     /// The path the dialog would choose now.
     fn chosen_path(&self) -> Option<PathBuf> {
         if self.purpose.picks_folder() {
-            return Some(self.folder.clone());
+            // The folder as typed, whether or not Enter was pressed.
+            let typed = self.folder_text.trim();
+            return Some(if typed.is_empty() {
+                self.folder.clone()
+            } else {
+                super::normalised(Path::new(typed))
+            });
         }
         let name = self.file_name.trim();
         if name.is_empty() {
@@ -221,15 +239,20 @@ impl FileDialog {
                 let name = path
                     .file_name()
                     .map_or_else(String::new, |n| n.to_string_lossy().into_owned());
-                ui.colored_label(
-                    ui.visuals().warn_fg_color,
-                    format!("{name} already exists. Replace it? Its contents will be lost."),
-                );
+                let (question, keep) = if self.purpose.picks_folder() {
+                    (format!("{name} holds results already. Replace them?"), "Keep them")
+                } else {
+                    (
+                        format!("{name} already exists. Replace it? Its contents will be lost."),
+                        "Keep it",
+                    )
+                };
+                ui.colored_label(ui.visuals().warn_fg_color, question);
                 ui.horizontal(|ui| {
                     if ui.button("Replace").clicked() {
                         outcome = DialogOutcome::Chosen(self.purpose, path);
                     }
-                    if ui.button("Keep it").clicked() {
+                    if ui.button(keep).clicked() {
                         self.replace = None;
                     }
                 });
@@ -252,11 +275,12 @@ impl FileDialog {
             if confirm {
                 match self.chosen_path() {
                     Some(path) if path.is_dir() && !self.purpose.picks_folder() => self.go_to(path),
-                    Some(path) if !self.purpose.saves() && !path.exists() => {
+                    // An export makes the folder it is given.
+                    Some(path) if !self.purpose.saves() && !self.purpose.picks_folder() && !path.exists() => {
                         self.error = Some(format!("{} does not exist", path.display()));
                     }
                     // Nothing is replaced without being asked.
-                    Some(path) if self.purpose.saves() && path.exists() => self.replace = Some(path),
+                    Some(path) if self.purpose.would_replace(&path) => self.replace = Some(path),
                     Some(path) => outcome = DialogOutcome::Chosen(self.purpose, path),
                     None => self.error = Some("type a file name".to_owned()),
                 }
