@@ -17,10 +17,16 @@ fn repo() -> PathBuf {
 }
 
 fn harness(open: Option<PathBuf>) -> Harness<'static, EditorApp> {
+    harness_with(open, None)
+}
+
+/// An editor autosaving to `recovery_dir`, if given.
+fn harness_with(open: Option<PathBuf>, recovery_dir: Option<PathBuf>) -> Harness<'static, EditorApp> {
     let app = EditorApp::new(EditorOptions {
         open,
         settings_path: None,
         screenshot: None,
+        recovery_dir,
     });
     let mut h = Harness::builder()
         .with_size(Vec2::new(1500.0, 950.0))
@@ -350,6 +356,72 @@ fn a_changed_shared_layout_is_written_only_when_the_user_says_so() {
     assert!(
         other_text.contains("main-control-room.ron"),
         "the other scenario is not touched"
+    );
+}
+
+#[test]
+fn edits_autosaved_before_a_crash_are_recovered_at_the_next_start() {
+    let dir = tempfile::tempdir().unwrap();
+    let scenario_path = copy_control_room(dir.path());
+    let original = std::fs::read(&scenario_path).unwrap();
+    let recovery_dir = dir.path().join("recovery");
+    let mut h = harness_with(Some(scenario_path.clone()), Some(recovery_dir.clone()));
+    click_button(&mut h, "Operator");
+    let p = floor(&h, 14.0, 3.0);
+    click_at(&mut h, p);
+    assert_eq!(h.state().document().scenario.operators.len(), 7);
+    // What the 30 s timer does.
+    h.state_mut().autosave_now();
+    // The crash: the editor goes without saving or cleaning up, and its
+    // autosave is that of a process that is no longer running.
+    drop(h);
+    let own = recovery_dir.join(format!("recovery-{}.ron", std::process::id()));
+    let text = std::fs::read_to_string(&own).unwrap();
+    let mut gone = std::process::Command::new("true").spawn().unwrap();
+    let dead_pid = gone.id();
+    gone.wait().unwrap();
+    let text = text.replacen(&format!("pid: {}", std::process::id()), &format!("pid: {dead_pid}"), 1);
+    let orphan = recovery_dir.join(format!("recovery-{dead_pid}.ron"));
+    std::fs::write(&orphan, text).unwrap();
+    std::fs::remove_file(&own).unwrap();
+    assert_eq!(std::fs::read(&scenario_path).unwrap(), original, "nothing was saved");
+    // The crashed editor's run scratch folder, and a live one's (this process).
+    let stale = std::env::temp_dir().join(format!("quakesway-run-{dead_pid}-crashed"));
+    let live = std::env::temp_dir().join(format!("quakesway-run-{}-running", std::process::id()));
+    for folder in [&stale, &live] {
+        std::fs::create_dir_all(folder).unwrap();
+        std::fs::write(folder.join("timeseries.csv"), "t_s\n").unwrap();
+    }
+
+    let mut h = harness_with(Some(scenario_path.clone()), Some(recovery_dir.clone()));
+    assert!(
+        !stale.exists(),
+        "a killed editor's temporary files are removed at the next start"
+    );
+    assert!(live.exists(), "a running editor's are kept");
+    std::fs::remove_dir_all(&live).unwrap();
+    assert!(
+        h.query_by_label("Recover unsaved edits?").is_some(),
+        "the next start offers them"
+    );
+    assert_eq!(h.state().document().scenario.operators.len(), 6);
+    click_button(&mut h, "Recover");
+    assert_eq!(h.state().document().scenario.operators.len(), 7, "the edit is back");
+    assert!(h.state().is_dirty(), "recovered edits are not saved yet");
+    assert!(!orphan.exists(), "the crashed editor's autosave is taken over");
+    // Saving writes them to the file they belong to, with its shared room.
+    assert!(h.state_mut().save_to(&scenario_path), "{:?}", h.state().error());
+    let text = std::fs::read_to_string(&scenario_path).unwrap();
+    let saved: Scenario = parse_document(&text, DocumentFormat::Ron, &scenario_path).unwrap();
+    assert_eq!(saved.operators.len(), 7);
+    assert_eq!(
+        saved.layout,
+        LayoutSource::File("../layouts/main-control-room.ron".to_owned())
+    );
+    h.run();
+    assert!(
+        std::fs::read_dir(&recovery_dir).unwrap().next().is_none(),
+        "a saved document leaves no autosave behind"
     );
 }
 

@@ -64,6 +64,11 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
                 .is_none()
                 .then(crate::editor::files::EditorSettings::default_path)
                 .flatten(),
+            recovery_dir: cli
+                .screenshot
+                .is_none()
+                .then(crate::editor::files::RecoveryStore::default_dir)
+                .flatten(),
             screenshot: cli.screenshot,
         }),
         Some(Command::Run(args)) => run_command::run(&args),

@@ -136,12 +136,14 @@ impl EditorApp {
             PendingAction::Open(path) => self.open_path(&path),
             PendingAction::OpenDialog => self.open_dialog(DialogPurpose::Open),
             PendingAction::Quit => {
+                // Saved or knowingly discarded: nothing left to recover.
+                self.drop_autosave();
                 self.quit_confirmed = true;
             }
         }
     }
 
-    fn replace_document(&mut self, doc: Document, files: DocumentFiles) {
+    pub(crate) fn replace_document(&mut self, doc: Document, files: DocumentFiles) {
         self.doc = doc;
         self.files = files;
         self.selection.clear();

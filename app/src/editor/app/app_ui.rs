@@ -24,6 +24,7 @@ impl EditorApp {
             move || repaint_ctx.request_repaint(),
         );
         self.handle_close_request(&ctx);
+        self.autosave_if_due(&ctx);
 
         Panel::top("menu bar").show(ui, |ui| panels::menu_bar_ui(ui, self));
         Panel::bottom("status bar").show(ui, |ui| panels::status_bar_ui(ui, self));
@@ -68,12 +69,14 @@ impl EditorApp {
                 ctx.send_viewport_cmd(egui::ViewportCommand::CancelClose);
                 self.pending = Some(PendingAction::Quit);
             } else {
+                self.drop_autosave();
                 self.quit_confirmed = true;
             }
         }
     }
 
     fn dialogs_ui(&mut self, ctx: &egui::Context) {
+        self.recovery_offer_ui(ctx);
         if let Some(dialog) = &mut self.dialog {
             match dialog.ui(ctx) {
                 DialogOutcome::Open => {}

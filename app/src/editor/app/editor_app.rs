@@ -20,6 +20,9 @@ pub struct EditorOptions {
     pub settings_path: Option<PathBuf>,
     /// Render, save a PNG here and quit.
     pub screenshot: Option<PathBuf>,
+    /// Where unsaved edits are autosaved, and a crashed editor's are found;
+    /// `None` autosaves nothing.
+    pub recovery_dir: Option<PathBuf>,
 }
 
 /// The scenario editor: the document it edits, and everything else, which is
@@ -45,6 +48,7 @@ pub struct EditorApp {
     pub(crate) tab: SideTab,
     pub(crate) dialog: Option<FileDialog>,
     pub(crate) pending: Option<PendingAction>,
+    pub(crate) autosave: Option<super::autosave::Autosave>,
     /// A save waiting for the user to say what to do with a changed shared layout.
     pub(crate) layout_question: Option<LayoutQuestion>,
     /// The scenario to save once "Save layout as…" has saved the room.
@@ -95,6 +99,7 @@ impl EditorApp {
             tab: SideTab::Properties,
             dialog: None,
             pending: None,
+            autosave: options.recovery_dir.as_deref().map(super::autosave::Autosave::new),
             layout_question: None,
             then_save_scenario: None,
             error: None,
@@ -110,6 +115,9 @@ impl EditorApp {
             pointer_m: None,
         };
         app.out_dir = app.default_out_dir();
+        if app.autosave.is_some() {
+            super::autosave::remove_stale_run_folders();
+        }
         if let Some(path) = options.open {
             app.open_path(&path);
         }

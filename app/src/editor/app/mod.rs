@@ -2,6 +2,7 @@
 
 mod actions;
 mod app_ui;
+mod autosave;
 mod editor_app;
 mod launch;
 mod layout_question;

@@ -19,6 +19,10 @@ const PROGRESS_INTERVAL: Duration = Duration::from_millis(50);
 /// Snapshots at most this often: about a display's refresh rate.
 const SNAPSHOT_INTERVAL: Duration = Duration::from_millis(16);
 
+/// How a run's scratch folder in the temporary folder is named:
+/// `quakesway-run-<pid>-<random>`.
+pub const SCRATCH_PREFIX: &str = "quakesway-run-";
+
 /// The body of the `quakesway-run` thread.
 pub(super) fn run_worker(
     request: RunRequest,
@@ -47,7 +51,8 @@ fn run(
     let scenario = Arc::new(ResolvedScenario::resolve(request.scenario, &request.path)?);
     let mut sim = Simulation::new(scenario.clone()).context("cannot build the balance controllers")?;
     let scratch = tempfile::Builder::new()
-        .prefix("quakesway-run-")
+        // The process id lets the next editor remove it if this one is killed.
+        .prefix(&format!("{SCRATCH_PREFIX}{}-", std::process::id()))
         .tempdir()
         .context("cannot create the run's scratch folder")?;
     let options = request.options;
