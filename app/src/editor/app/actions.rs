@@ -318,8 +318,11 @@ impl EditorApp {
             }
             DialogPurpose::SaveLayoutAs => {
                 // From the shared-layout question: the scenario follows its room.
+                // Taken first, so that a failed save does not leave it for
+                // the next File → Save layout as….
+                let then_save = self.then_save_scenario.take();
                 if self.save_layout_to(&path)
-                    && let Some(scenario) = self.then_save_scenario.take()
+                    && let Some(scenario) = then_save
                     && self.save_to(&scenario)
                     && let Some(action) = self.pending.take()
                 {

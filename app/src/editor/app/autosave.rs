@@ -63,7 +63,8 @@ impl EditorApp {
         };
         autosave.last = Instant::now();
         if let Err(e) = autosave.store.write(&self.doc, self.files.scenario_path.as_deref()) {
-            // Worth saying once, not every 30 s: the next success clears it.
+            // A notice, not the error window: a failing autosave must not
+            // stop the work it protects.
             self.notice = Some(format!("Autosave failed: {e:#}"));
         }
     }
