@@ -518,6 +518,11 @@ fn start_a_run_see_progress_and_cancel_it() {
     let took = clicked.elapsed();
     assert!(took < Duration::from_millis(500), "cancel took {took:?}");
     assert!(h.state().run_view().result.is_none());
+    assert!(
+        h.state().run_view().progress.is_none(),
+        "no stale speed or ETA after a cancel"
+    );
+    assert!(h.query_by_label_contains("ETA").is_none());
     assert!(dir_is_empty(&out), "a cancelled run writes nothing");
     assert!(!scratch.exists(), "the scratch folder and its partial files are gone");
 }
@@ -540,6 +545,9 @@ fn a_completed_run_writes_its_results_and_can_be_scrubbed() {
         "the run did not end"
     );
     assert_eq!(h.state().run_view().status, RunStatus::Finished);
+    let progress = h.state().run_view().progress.unwrap();
+    assert_eq!(progress.fraction(), 1.0, "a finished run shows all of it done");
+    assert_eq!(progress.eta_secs, 0.0);
     let result = h.state().run_view().result.as_ref().unwrap();
     assert_eq!(result.summary.operators.len(), 2);
     assert_eq!(result.frames.frames().len(), 31, "0 to 0.3 s at 100 Hz");

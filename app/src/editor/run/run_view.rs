@@ -158,18 +158,31 @@ impl RunView {
                     self.live_frame = Some(*frame);
                 }
                 WorkerMessage::Finished(result) => {
+                    // The last report came before the end: show the whole
+                    // run, at its overall speed, with nothing left.
+                    let duration_secs = result.summary.duration_secs;
+                    self.progress = Some(RunProgress {
+                        sim_secs: duration_secs,
+                        duration_secs,
+                        speed: duration_secs / result.wall_secs.max(f64::MIN_POSITIVE),
+                        eta_secs: 0.0,
+                        paused: false,
+                    });
                     self.cursor_secs = result.frames.end_secs();
                     self.scenario = Some(result.scenario.clone());
                     self.result = Some(*result);
                     self.status = RunStatus::Finished;
                     done = true;
                 }
+                // A stopped run has no speed or ETA any more.
                 WorkerMessage::Cancelled => {
                     self.status = RunStatus::Cancelled;
+                    self.progress = None;
                     done = true;
                 }
                 WorkerMessage::Failed(e) => {
                     self.status = RunStatus::Failed(e);
+                    self.progress = None;
                     done = true;
                 }
             }
