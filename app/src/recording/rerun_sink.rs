@@ -132,6 +132,14 @@ impl RerunSink {
         )?)
     }
 
+    /// The viewer a [`RecordingTarget::Spawn`] would stream into instead of
+    /// starting one: the SDK's spawn starts no viewer when one already
+    /// listens on its default port. `None` when none does.
+    pub fn viewer_already_running() -> Option<String> {
+        let url = RecordingTarget::connect_url(None);
+        Self::probe(&url).is_ok().then_some(url)
+    }
+
     fn spawn_viewer() -> anyhow::Result<(GrpcGuard, Arc<GrpcLink>)> {
         // Not `wait_for_bind`: the SDK asserts on a viewer that does not bind
         // in debug builds; this waits for it here instead.

@@ -50,12 +50,20 @@ pub(super) fn make(options: &RunOptions, scratch: &Path) -> (Vec<Box<dyn RunOutp
         }
     }
     if options.stream_to_rerun {
+        let running = RerunSink::viewer_already_running();
         match RerunSink::new(RecordingTarget::Spawn, recording) {
-            Ok(sink) => outputs.push(Box::new(RerunOutput {
-                sink,
-                name: "Rerun viewer",
-                records_rrd: false,
-            })),
+            Ok(sink) => {
+                if let Some(url) = running {
+                    notes.push(format!(
+                        "streamed live into the Rerun viewer already running at {url}, not a new one"
+                    ));
+                }
+                outputs.push(Box::new(RerunOutput {
+                    sink,
+                    name: "Rerun viewer",
+                    records_rrd: false,
+                }));
+            }
             Err(e) => notes.push(format!(
                 "no live Rerun viewer: {e:#}. Use \"Save .rrd…\" after the run instead."
             )),
