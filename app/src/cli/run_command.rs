@@ -121,12 +121,9 @@ fn start_recordings(args: &RunArgs) -> anyhow::Result<Vec<RerunSink>> {
             std::fs::create_dir_all(dir)
                 .with_context(|| format!("cannot create the directory for the recording {}", dir.display()))?;
         }
-        let running = matches!(target, RecordingTarget::Spawn)
-            .then(RerunSink::viewer_already_running)
-            .flatten();
         match RerunSink::new(target, options.clone()) {
             Ok(sink) => {
-                if let Some(url) = running {
+                if let Some(url) = sink.joined_viewer() {
                     eprintln!("note: --spawn streams into the Rerun viewer already running at {url}, not a new one");
                 }
                 sinks.push(sink);

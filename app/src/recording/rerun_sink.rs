@@ -38,6 +38,9 @@ pub struct RerunSink {
     blocks_made: usize,
     block_started: Instant,
     frames_sent: u64,
+    /// For [`RecordingTarget::Spawn`]: the viewer already running that the
+    /// SDK streamed into instead of starting one.
+    joined_viewer: Option<String>,
 }
 
 impl RerunSink {
@@ -68,6 +71,7 @@ impl RerunSink {
     /// runs without the viewer. Other errors (a file that cannot be created,
     /// standard output that is a terminal) are errors of the request.
     pub fn new(target: RecordingTarget, options: RecordingOptions) -> anyhow::Result<Self> {
+        let mut joined_viewer = None;
         let (rrd, grpc) = match &target {
             RecordingTarget::File(path) => {
                 if path.is_dir() {
@@ -84,7 +88,13 @@ impl RerunSink {
                 }
                 (Some(RrdWriter::stdout(options.compress)?), None)
             }
-            RecordingTarget::Spawn => (None, Some(Self::spawn_viewer()?)),
+            RecordingTarget::Spawn => {
+                // The SDK's spawn starts no viewer when one already listens
+                // on its default port: it streams into that one.
+                let url = RecordingTarget::connect_url(None);
+                joined_viewer = Self::probe(&url).is_ok().then_some(url);
+                (None, Some(Self::spawn_viewer()?))
+            }
             RecordingTarget::Connect(url) => (None, Some(Self::connect_viewer(url.as_deref())?)),
         };
         let (sink, grpc): (Box<dyn rerun::sink::LogSink>, _) = match (&rrd, grpc) {
@@ -112,6 +122,7 @@ impl RerunSink {
             blocks_made: 0,
             block_started: Instant::now(),
             frames_sent: 0,
+            joined_viewer,
         })
     }
 
@@ -130,14 +141,6 @@ impl RerunSink {
             hooks,
             sink,
         )?)
-    }
-
-    /// The viewer a [`RecordingTarget::Spawn`] would stream into instead of
-    /// starting one: the SDK's spawn starts no viewer when one already
-    /// listens on its default port. `None` when none does.
-    pub fn viewer_already_running() -> Option<String> {
-        let url = RecordingTarget::connect_url(None);
-        Self::probe(&url).is_ok().then_some(url)
     }
 
     fn spawn_viewer() -> anyhow::Result<(GrpcGuard, Arc<GrpcLink>)> {
@@ -237,6 +240,12 @@ impl RerunSink {
     /// Where the recording goes.
     pub fn target(&self) -> &RecordingTarget {
         &self.target
+    }
+
+    /// For a spawned viewer: the URL of the viewer that was already running
+    /// and received the recording instead of a new one, if that happened.
+    pub fn joined_viewer(&self) -> Option<&str> {
+        self.joined_viewer.as_deref()
     }
 
     /// Frames handed to the recording so far.

@@ -50,10 +50,9 @@ pub(super) fn make(options: &RunOptions, scratch: &Path) -> (Vec<Box<dyn RunOutp
         }
     }
     if options.stream_to_rerun {
-        let running = RerunSink::viewer_already_running();
         match RerunSink::new(RecordingTarget::Spawn, recording) {
             Ok(sink) => {
-                if let Some(url) = running {
+                if let Some(url) = sink.joined_viewer() {
                     notes.push(format!(
                         "streamed live into the Rerun viewer already running at {url}, not a new one"
                     ));
