@@ -35,14 +35,15 @@ impl EditorApp {
     /// [`RecoveryStore::INTERVAL_SECS`], and drops the autosave once the
     /// document is saved.
     pub(crate) fn autosave_if_due(&mut self, ctx: &egui::Context) {
+        if self.autosave.is_none() {
+            return;
+        }
         let dirty = self.is_dirty();
         let Some(autosave) = &mut self.autosave else {
             return;
         };
         if !dirty {
-            if autosave.store.has_own() {
-                autosave.store.remove_own();
-            }
+            autosave.store.remove_own();
             return;
         }
         let interval = Duration::from_secs(RecoveryStore::INTERVAL_SECS);
@@ -72,7 +73,7 @@ impl EditorApp {
     /// Removes this editor's recovery file: on quitting, the edits were saved
     /// or knowingly discarded.
     pub(crate) fn drop_autosave(&mut self) {
-        if let Some(autosave) = &self.autosave {
+        if let Some(autosave) = &mut self.autosave {
             autosave.store.remove_own();
         }
     }

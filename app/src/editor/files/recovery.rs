@@ -27,6 +27,9 @@ pub struct Recovery {
 pub struct RecoveryStore {
     dir: PathBuf,
     own: PathBuf,
+    /// Whether `own` was written and not removed since: asked every frame,
+    /// so kept here rather than asked of the file system.
+    written: bool,
 }
 
 impl RecoveryStore {
@@ -43,11 +46,12 @@ impl RecoveryStore {
         Self {
             dir: dir.to_owned(),
             own: dir.join(format!("recovery-{}.ron", std::process::id())),
+            written: false,
         }
     }
 
     /// Writes `doc`'s unsaved edits.
-    pub fn write(&self, doc: &Document, scenario_path: Option<&Path>) -> anyhow::Result<()> {
+    pub fn write(&mut self, doc: &Document, scenario_path: Option<&Path>) -> anyhow::Result<()> {
         std::fs::create_dir_all(&self.dir).with_context(|| format!("cannot create {}", self.dir.display()))?;
         let recovery = Recovery {
             pid: std::process::id(),
@@ -56,18 +60,18 @@ impl RecoveryStore {
         };
         let text = write_document(&recovery, DocumentFormat::Ron);
         write_atomically(&self.own, text.as_bytes())
-            .with_context(|| format!("cannot autosave to {}", self.own.display()))
+            .with_context(|| format!("cannot autosave to {}", self.own.display()))?;
+        self.written = true;
+        Ok(())
     }
 
-    /// Whether this editor has an autosave on disk.
-    pub fn has_own(&self) -> bool {
-        self.own.exists()
-    }
-
-    /// Removes this editor's autosave: its edits were saved or discarded.
-    pub fn remove_own(&self) {
-        // Already gone is as good as removed.
-        let _ = std::fs::remove_file(&self.own);
+    /// Removes this editor's autosave, if it wrote one: its edits were saved
+    /// or discarded.
+    pub fn remove_own(&mut self) {
+        if std::mem::take(&mut self.written) {
+            // Already gone is as good as removed.
+            let _ = std::fs::remove_file(&self.own);
+        }
     }
 
     /// The autosaves of editors that are no longer running, oldest first by
