@@ -47,7 +47,7 @@ impl DialogPurpose {
     fn would_replace(self, path: &Path) -> bool {
         match self {
             Self::SaveScenarioAs | Self::SaveLayoutAs | Self::SaveRecording => path.exists(),
-            Self::ExportFolder => ["summary.json", "timeseries.csv", "run.rrd"]
+            Self::ExportFolder => crate::editor::run::RESULT_FILES
                 .iter()
                 .any(|name| path.join(name).exists()),
             Self::Open | Self::OpenLayout | Self::ChooseRecord => false,

@@ -14,4 +14,4 @@ pub use run_handle::RunHandle;
 pub use run_messages::{Command, RunOptions, RunProgress, RunRequest, RunResult, WorkerMessage};
 pub use run_output::RunOutput;
 pub use run_view::{RunStatus, RunView};
-pub use run_worker::{SCRATCH_PREFIX, copy_atomically, export_files};
+pub use run_worker::{RESULT_FILES, SCRATCH_PREFIX, copy_atomically, export_files};

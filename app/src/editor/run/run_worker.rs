@@ -23,6 +23,10 @@ const SNAPSHOT_INTERVAL: Duration = Duration::from_millis(16);
 /// `quakesway-run-<pid>-<random>`.
 pub const SCRATCH_PREFIX: &str = "quakesway-run-";
 
+/// What a run leaves in its folder and an export copies: the summary and
+/// the time series always, the recording (last) when one was made.
+pub const RESULT_FILES: [&str; 3] = ["summary.json", "timeseries.csv", "run.rrd"];
+
 /// The body of the `quakesway-run` thread.
 pub(super) fn run_worker(
     request: RunRequest,
@@ -128,10 +132,11 @@ fn run(
 /// Copies a completed run's files into `out_dir`, each atomically.
 pub fn export_files(scratch: &Path, out_dir: &Path, with_rrd: bool) -> anyhow::Result<()> {
     std::fs::create_dir_all(out_dir).with_context(|| format!("cannot create {}", out_dir.display()))?;
-    let mut names = vec!["summary.json", "timeseries.csv"];
-    if with_rrd {
-        names.push("run.rrd");
-    }
+    let names = if with_rrd {
+        &RESULT_FILES[..]
+    } else {
+        &RESULT_FILES[..2]
+    };
     for name in names {
         copy_atomically(&scratch.join(name), &out_dir.join(name))?;
     }
