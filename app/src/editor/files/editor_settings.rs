@@ -38,7 +38,7 @@ impl EditorSettings {
 
     /// `editor.ron` in the user's config folder (e.g. `~/.config/quakesway`).
     pub fn default_path() -> Option<PathBuf> {
-        directories::ProjectDirs::from("", "", "quakesway").map(|d| d.config_dir().join("editor.ron"))
+        project_dirs().map(|d| d.config_dir().join("editor.ron"))
     }
 
     /// The settings in `path`; defaults when it is missing or unreadable,
@@ -65,6 +65,12 @@ impl EditorSettings {
         self.recent_files.insert(0, path);
         self.recent_files.truncate(Self::MAX_RECENT);
     }
+}
+
+/// quakesway's folders for the user's settings and data, where the platform
+/// has them.
+pub(super) fn project_dirs() -> Option<directories::ProjectDirs> {
+    directories::ProjectDirs::from("", "", "quakesway")
 }
 
 #[cfg(test)]

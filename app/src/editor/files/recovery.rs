@@ -38,7 +38,7 @@ impl RecoveryStore {
 
     /// The user's recovery folder: `recovery` in quakesway's data folder.
     pub fn default_dir() -> Option<PathBuf> {
-        directories::ProjectDirs::from("", "", "quakesway").map(|d| d.data_dir().join("recovery"))
+        super::editor_settings::project_dirs().map(|d| d.data_dir().join("recovery"))
     }
 
     /// The store in `dir` (made on first write).
