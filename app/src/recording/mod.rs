@@ -27,6 +27,7 @@ mod recording_worker;
 mod rerun_sink;
 mod rrd_writer;
 mod static_scene;
+mod viewer_launch;
 mod viewer_unavailable;
 mod worker_message;
 
@@ -36,6 +37,7 @@ pub use fan_out_sink::FanOutSink;
 pub use recording_options::RecordingOptions;
 pub use recording_target::RecordingTarget;
 pub use rerun_sink::RerunSink;
+pub use viewer_launch::{ViewFocus, open_viewer};
 pub use viewer_unavailable::ViewerUnavailable;
 
 /// The Rerun SDK version recordings are written with; a viewer must share

@@ -121,13 +121,11 @@ fn open_in_rerun(app: &mut EditorApp) {
     let Some(path) = app.run.result.as_ref().and_then(|r| r.rrd_path()) else {
         return;
     };
-    // `--new`: a viewer of its own. Without it, `rerun FILE` hands the file
-    // to whatever viewer already listens on port 9876 and exits.
-    match std::process::Command::new("rerun").arg("--new").arg(&path).spawn() {
-        Ok(_) => app.notice = Some(format!("Started a new Rerun viewer on {}", path.display())),
+    match crate::recording::open_viewer(&path, None) {
+        Ok(()) => app.notice = Some(format!("Started a new Rerun viewer on {}", path.display())),
         Err(e) => {
             app.error = Some(format!(
-                "Could not start the Rerun viewer ({e}). {} Or use \"Save .rrd…\" and open the file later.",
+                "{e:#}. {} Or use \"Save .rrd…\" and open the file later.",
                 rerun_install_hint()
             ));
         }
