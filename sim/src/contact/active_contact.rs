@@ -18,6 +18,10 @@ pub struct ActiveContact {
     pub force_n: DVec3,
     /// Whether the contact slides (Coulomb cap active).
     pub sliding: bool,
+    /// How fast the parties close along the normal, m/s (positive when
+    /// approaching, negative when separating): what tells an impact from a
+    /// body resting on something.
+    pub closing_speed_m_s: f64,
 }
 
 /// A contact beginning or ending.

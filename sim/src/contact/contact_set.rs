@@ -198,6 +198,7 @@ impl ContactSet {
                 overlap_m: touch.overlap_m,
                 force_n: total,
                 sliding: force.sliding,
+                closing_speed_m_s: touch.v_rel_m_s.dot(touch.normal),
             });
         }
         for r in old {

@@ -21,6 +21,15 @@ pub struct Frame {
     pub contacts: Vec<ActiveContact>,
 }
 
+impl Frame {
+    /// Whether `sink` asked for this frame: every sink gets the output rate;
+    /// the steps in between go to those that want every step, and, while a
+    /// contact is active, to those that want every step of a contact.
+    pub fn is_for(&self, sink: &dyn super::FrameSink) -> bool {
+        self.on_output_rate || sink.every_step() || (!self.contacts.is_empty() && sink.every_step_during_contact())
+    }
+}
+
 /// One operator in a [`Frame`].
 #[derive(Clone, Debug, PartialEq)]
 pub struct OperatorFrame {

@@ -22,6 +22,12 @@ pub trait FrameSink: Send {
         false
     }
 
+    /// Whether to receive every step, contact or not: for a sink that keeps
+    /// the last few steps to show the approach to a contact once it starts.
+    fn every_step(&self) -> bool {
+        false
+    }
+
     /// After the last step.
     fn end(&mut self, _summary: &Summary) {}
 }
@@ -48,10 +54,10 @@ impl FrameSink for TeeSink<'_> {
         self.second.begin(scenario);
     }
     fn frame(&mut self, frame: &Frame) {
-        if frame.on_output_rate || self.first.every_step_during_contact() {
+        if frame.is_for(&*self.first) {
             self.first.frame(frame);
         }
-        if frame.on_output_rate || self.second.every_step_during_contact() {
+        if frame.is_for(&*self.second) {
             self.second.frame(frame);
         }
     }
@@ -61,6 +67,9 @@ impl FrameSink for TeeSink<'_> {
     }
     fn every_step_during_contact(&self) -> bool {
         self.first.every_step_during_contact() || self.second.every_step_during_contact()
+    }
+    fn every_step(&self) -> bool {
+        self.first.every_step() || self.second.every_step()
     }
     fn end(&mut self, summary: &Summary) {
         self.first.end(summary);
