@@ -40,7 +40,7 @@ impl FrameSink for FanOutSink<'_> {
 
     fn frame(&mut self, frame: &Frame) {
         for sink in &mut self.sinks {
-            if frame.on_output_rate || sink.every_step_during_contact() {
+            if frame.is_for(&**sink) {
                 sink.frame(frame);
             }
         }
@@ -54,6 +54,10 @@ impl FrameSink for FanOutSink<'_> {
 
     fn every_step_during_contact(&self) -> bool {
         self.sinks.iter().any(|s| s.every_step_during_contact())
+    }
+
+    fn every_step(&self) -> bool {
+        self.sinks.iter().any(|s| s.every_step())
     }
 
     fn end(&mut self, summary: &Summary) {

@@ -4,7 +4,7 @@ use std::time::{Duration, Instant};
 
 use anyhow::Context as _;
 use crossbeam_channel::{Receiver, RecvTimeoutError, Sender};
-use quakesway_sim::runner::{Event, Frame, FrameSink, Simulation, Summary};
+use quakesway_sim::runner::{Frame, FrameSink, Simulation};
 use quakesway_sim::scenario::ResolvedScenario;
 
 use super::run_output::make_outputs;
@@ -94,7 +94,10 @@ fn run(
     let summary = {
         let mut sinks: Vec<&mut dyn FrameSink> = vec![&mut editor, &mut timeseries];
         sinks.extend(outputs.iter_mut().map(|o| o.as_sink()));
-        let mut fan_out = FanOut { sinks };
+        let mut fan_out = crate::recording::FanOutSink::new();
+        for sink in sinks {
+            fan_out.push(sink);
+        }
         sim.run(&mut fan_out, CHECK_EVERY_STEPS, |sim| control.keep_going(sim))
     };
     if control.stop {
@@ -260,35 +263,3 @@ impl FrameSink for EditorSink<'_> {
     }
 }
 
-/// Feeds several sinks, each only the frames it asked for.
-struct FanOut<'a> {
-    sinks: Vec<&'a mut dyn FrameSink>,
-}
-
-impl FrameSink for FanOut<'_> {
-    fn begin(&mut self, scenario: &ResolvedScenario) {
-        for s in &mut self.sinks {
-            s.begin(scenario);
-        }
-    }
-    fn frame(&mut self, frame: &Frame) {
-        for s in &mut self.sinks {
-            if frame.on_output_rate || s.every_step_during_contact() {
-                s.frame(frame);
-            }
-        }
-    }
-    fn event(&mut self, event: &Event) {
-        for s in &mut self.sinks {
-            s.event(event);
-        }
-    }
-    fn every_step_during_contact(&self) -> bool {
-        self.sinks.iter().any(|s| s.every_step_during_contact())
-    }
-    fn end(&mut self, summary: &Summary) {
-        for s in &mut self.sinks {
-            s.end(summary);
-        }
-    }
-}
