@@ -3,6 +3,8 @@
 //! simulation, files are atomic, and a missing viewer never stops a run.
 
 mod support;
+#[path = "recording/collisions.rs"]
+mod collisions;
 
 use std::net::TcpListener;
 use std::path::Path;
@@ -12,7 +14,6 @@ use std::time::{Duration, Instant};
 use quakesway_app::recording::{
     EntityPaths, RecordingOptions, RecordingTarget, RerunSink, SDK_VERSION, TIMELINE, viewer_install_hint,
 };
-use quakesway_sim::contact::ContactKey;
 use quakesway_sim::ground_motion::GroundDisplacement;
 use quakesway_sim::operator::ParticleKind;
 use quakesway_sim::runner::{Frame, FrameSink, Simulation, Summary};
@@ -26,13 +27,6 @@ use support::{quakesway, quakesway_command, repo, short_scenario, stderr};
 struct Expected {
     /// Frames on the output rate.
     output_frames: u64,
-    /// Extra frames (contacts active) in which operator 0 is in contact.
-    extra_frames_of_first: u64,
-    /// Extra frames of any operator.
-    extra_frames: u64,
-    /// Rows of the contact arrows: frames with contacts, and each first frame without.
-    contact_rows: u64,
-    contacts_shown: bool,
     /// Largest free-head acceleration of operator 0 in any frame, g.
     peak_head_g_of_first: f64,
     /// The run's summary.
@@ -43,23 +37,10 @@ impl FrameSink for Expected {
     fn frame(&mut self, frame: &Frame) {
         if frame.on_output_rate {
             self.output_frames += 1;
-        } else {
-            self.extra_frames += 1;
-            let involved = frame
-                .contacts
-                .iter()
-                .any(|c| c.key.first().operator == 0 || matches!(c.key, ContactKey::Pair(_, b) if b.operator == 0));
-            if involved {
-                self.extra_frames_of_first += 1;
-            }
         }
         if let Some(o) = frame.operators.first() {
             self.peak_head_g_of_first = self.peak_head_g_of_first.max(o.head_acceleration_g);
         }
-        if !frame.contacts.is_empty() || self.contacts_shown {
-            self.contact_rows += 1;
-        }
-        self.contacts_shown = !frame.contacts.is_empty();
     }
     fn every_step_during_contact(&self) -> bool {
         true
@@ -139,7 +120,6 @@ fn a_recording_of_case_a_is_true_to_the_simulation() {
     for p in [
         EntityPaths::WORLD,
         EntityPaths::FLOOR,
-        EntityPaths::CONTACTS,
         EntityPaths::FLOOR_ACCELERATION,
         EntityPaths::WALK_THRESHOLD,
         EntityPaths::FLOOR_DISPLACEMENT,
@@ -150,47 +130,72 @@ fn a_recording_of_case_a_is_true_to_the_simulation() {
         assert!(paths.contains(&format!("/{p}")), "{p} in {paths:?}");
     }
     assert!(rec.has(&format!("/{}", EntityPaths::WORLD), "ViewCoordinates:xyz"));
+    let expected = expected_of(&repo().join("scenarios/case-a.ron"));
+    let dt = summary["dt_secs"].as_f64().unwrap();
+    let coarse_dt = summary["coarse_dt_secs"].as_f64().unwrap_or(dt);
+    let duration = summary["duration_secs"].as_f64().unwrap();
+    assert_eq!(
+        expected.output_frames,
+        (duration / 0.01).round() as u64 + 1,
+        "100 Hz output frames"
+    );
+
+    // People drawn as people: legs and trunk as capsules, the head, and the
+    // contact spheres as their own translucent layer.
     let body = "/world/room/operators/model-1/body";
+    let spheres = "/world/room/operators/model-1/contact_spheres";
     for component in [
+        "Capsules3D:lengths",
+        "Capsules3D:translations",
+        "Capsules3D:quaternions",
+        "Capsules3D:radii",
         "Ellipsoids3D:centers",
         "Ellipsoids3D:half_sizes",
-        "LineStrips3D:strips",
         "Points3D:positions",
     ] {
         assert!(rec.has(body, component), "{body} has {component}");
     }
-    // Head, hip and foot spheres of the particle radii.
-    let radii = rec.rows_f32(body, "Ellipsoids3D:half_sizes");
+    let radii = rec.rows_f64_of_f32(body, "Capsules3D:radii");
     assert_eq!(radii.len(), 1);
+    let [leg_r, trunk_r] = [radii[0].1[0], radii[0].1[1]];
+    assert!(
+        (0.05..0.12).contains(&leg_r) && (0.09..0.18).contains(&trunk_r) && trunk_r > leg_r,
+        "capsules of a 1.7 m, 64 kg body: legs {leg_r} m, trunk {trunk_r} m"
+    );
+    let sphere_radii = rec.rows_f32(spheres, "Ellipsoids3D:half_sizes");
     assert_eq!(
-        radii[0].1,
+        sphere_radii[0].1,
         [0.09, 0.09, 0.09, 0.16, 0.16, 0.16, 0.10, 0.10, 0.10].map(|r: f64| r as f32)
     );
+    let colours = rec.rows_u32(spheres, "Ellipsoids3D:colors");
+    assert!(colours[0].1.iter().all(|c| c & 0xff < 0xff), "translucent: {colours:?}");
+    // Each operator has its own colour.
+    let own = |op: &str| rec.rows_u32(&format!("/world/room/operators/{op}/body"), "Capsules3D:colors")[0].1[0];
+    assert_ne!(own("model-1"), own("model-2"));
 
-    // One frame per output-rate step, plus every step in which model-1 is in contact.
-    let expected = expected_of(&repo().join("scenarios/case-a.ron"));
-    let dt = summary["dt_secs"].as_f64().unwrap();
-    let duration = summary["duration_secs"].as_f64().unwrap();
-    assert_eq!(
-        expected.output_frames,
-        (duration / dt / 100.0).round() as u64 + 1,
-        "100 Hz from 1e-4 s steps"
-    );
-    assert!(expected.extra_frames_of_first > 1000, "Case A has contact windows");
-    let centres = rec.rows_f32(body, "Ellipsoids3D:centers");
-    assert_eq!(
-        centres.len() as u64,
-        expected.output_frames + expected.extra_frames_of_first,
-        "frames of model-1: output rate plus its contact windows"
-    );
+    // The capsules join the contact spheres' centres in every frame: legs
+    // from the foot to the hip, the trunk from the hip up to the head.
+    let centres = rec.rows_f32(spheres, "Ellipsoids3D:centers");
+    let starts = rec.rows_f32(body, "Capsules3D:translations");
+    let lengths = rec.rows_f64_of_f32(body, "Capsules3D:lengths");
+    assert_eq!(centres.len(), starts.len());
+    assert_eq!(centres.len(), lengths.len());
+    for ((c, s), l) in centres.iter().zip(&starts).zip(&lengths).step_by(53) {
+        let [head, hip, foot] = [&c.1[0..3], &c.1[3..6], &c.1[6..9]];
+        assert_eq!(c.0, s.0);
+        assert_eq!(&s.1[0..3], foot, "legs start at the foot");
+        assert_eq!(&s.1[3..6], hip, "the trunk starts at the hip");
+        let dist = |a: &[f32], b: &[f32]| a.iter().zip(b).map(|(x, y)| (x - y).powi(2)).sum::<f32>().sqrt();
+        assert!((l.1[0] as f32 - dist(foot, hip)).abs() < 1e-5, "leg length");
+        assert!((l.1[1] as f32 - (dist(hip, head) - 0.09)).abs() < 1e-4, "trunk to the neck");
+    }
     let mut times: Vec<i64> = centres.iter().map(|(t, _)| *t).collect();
     times.dedup();
     assert_eq!(times.len(), centres.len(), "one frame per simulated instant");
-    assert!(centres.iter().all(|(_, c)| c.len() == 9), "three spheres per frame");
-    assert_eq!(
-        rec.row_count(body, "LineStrips3D:strips"),
-        centres.len(),
-        "links in every frame"
+    assert!(
+        centres.len() as u64 > expected.output_frames + 1000,
+        "the output rate and the contact windows: {} frames",
+        centres.len()
     );
     // The CoP and the posture series at the output rate.
     assert_eq!(rec.row_count(body, "Points3D:positions") as u64, expected.output_frames);
@@ -203,16 +208,7 @@ fn a_recording_of_case_a_is_true_to_the_simulation() {
     }
     let step_ns = (dt * 1e9).round() as i64;
     let at_full_rate = times.windows(2).filter(|w| w[1] - w[0] == step_ns).count();
-    assert!(
-        at_full_rate as u64 >= expected.extra_frames_of_first,
-        "contact windows at every step"
-    );
-    assert_eq!(
-        rec.rows_f32(&format!("/{}", EntityPaths::CONTACTS), "Arrows3D:vectors")
-            .len() as u64,
-        expected.contact_rows,
-        "contact arrows in every frame with contacts, cleared after"
-    );
+    assert!(at_full_rate > 1000, "contact windows at every step: {at_full_rate}");
 
     // The logged contact force peaks are summary.json's: bit for bit those
     // of the same run in process, and summary.json's as far as its decimal
@@ -220,25 +216,22 @@ fn a_recording_of_case_a_is_true_to_the_simulation() {
     for (k, particle) in ParticleKind::ALL.into_iter().enumerate() {
         let name = particle.name();
         let rows = rec.rows_f64(&format!("/series/model-1/contact_force/{name}"), "Scalars:scalars");
-        // Every output-rate frame (a viewer zoomed out averages the points
-        // within a pixel, and would draw a ramp from a lone zero long
-        // before), and a zero row just before each run of non-zero rows, so
-        // that a line plot of it is that of every step.
+        // The rows that are not zero, and a zero row just before each run of
+        // them, one step before (the pre-roll logs the approach at every
+        // step), so that a line plot of it is that of every step and draws
+        // no ramp from a zero long before.
         let mut row_times: Vec<i64> = rows.iter().map(|(t, _)| *t).collect();
         row_times.dedup();
         assert_eq!(row_times.len(), rows.len(), "model-1 {name}: one row per instant");
-        assert!(
-            rows.len() as u64 >= expected.output_frames,
-            "model-1 {name}: {} rows, {} output frames",
-            rows.len(),
-            expected.output_frames
-        );
+        let nonzero = |v: &[f64]| v.iter().any(|x| *x != 0.0);
+        if let Some(first) = rows.first() {
+            assert!(!nonzero(&first.1), "model-1 {name}: starts with the zero before its first contact");
+        }
         for w in rows.windows(2) {
             let (before, after) = (&w[0], &w[1]);
-            let nonzero = |v: &[f64]| v.iter().any(|x| *x != 0.0);
             if nonzero(&after.1) && !nonzero(&before.1) {
                 assert!(
-                    after.0 - before.0 <= (0.01e9 as i64) + 1,
+                    after.0 - before.0 <= (coarse_dt * 1e9) as i64 + 1,
                     "model-1 {name}: zero at {} ns, then {:?} at {} ns",
                     before.0,
                     after.1,
@@ -268,15 +261,9 @@ fn a_recording_of_case_a_is_true_to_the_simulation() {
         }
     }
 
-    // The free-head acceleration in every frame of model-1, its peak that of
-    // the run; and the injury findings at their own times, with a marker
+    // The free-head acceleration of model-1, its peak that of the run; and the injury findings at their own times, with a marker
     // where the head or hip hit.
     let head_g = rec.rows_f64("/series/model-1/head_acceleration", "Scalars:scalars");
-    assert_eq!(
-        head_g.len(),
-        centres.len(),
-        "head acceleration in every frame of model-1"
-    );
     let logged_peak_g = head_g.iter().flat_map(|(_, v)| v.iter().copied()).fold(0.0, f64::max);
     assert_eq!(logged_peak_g, expected.peak_head_g_of_first);
     let exact = expected.summary.as_ref().unwrap();

@@ -108,6 +108,85 @@ impl RecordingReader {
         })
     }
 
+    /// Like [`Self::rows_f64`] for components of single `f32`s (lengths,
+    /// radii), widened to `f64`.
+    pub fn rows_f64_of_f32(&self, entity: &str, component: &str) -> Vec<(i64, Vec<f64>)> {
+        self.rows(entity, component, |c, id| {
+            c.iter_slices::<f32>(id)
+                .map(|s| s.iter().map(|v| f64::from(*v)).collect())
+                .collect()
+        })
+    }
+
+    /// Like [`Self::rows_f64`] for `u32` components (colours, `0xRRGGBBAA`).
+    pub fn rows_u32(&self, entity: &str, component: &str) -> Vec<(i64, Vec<u32>)> {
+        self.rows(entity, component, |c, id| {
+            c.iter_slices::<u32>(id).map(<[u32]>::to_vec).collect()
+        })
+    }
+
+    /// Whether any blueprint chunk holds `component`, e.g.
+    /// `SeriesLines:aggregation_policy`, with its values as `u8`s.
+    pub fn blueprint_u8(&self, component: &str) -> Vec<u8> {
+        let mut out = Vec::new();
+        for chunk in &self.blueprint {
+            if let Some(d) = chunk
+                .component_descriptors()
+                .find(|d| d.component.as_str() == component)
+            {
+                for row in chunk.iter_slices::<u8>(d.component) {
+                    out.extend_from_slice(row);
+                }
+            }
+        }
+        out
+    }
+
+    /// The values of field `field` of a struct-typed blueprint component of
+    /// `i64`s, e.g. `min` of `TimePanelBlueprint:time_selection` (ns).
+    pub fn blueprint_struct_i64(&self, component: &str, field: &str) -> Vec<i64> {
+        let mut out = Vec::new();
+        for chunk in &self.blueprint {
+            if let Some(d) = chunk
+                .component_descriptors()
+                .find(|d| d.component.as_str() == component)
+            {
+                for row in chunk.iter_slices_from_struct_field::<i64>(d.component, field) {
+                    out.extend_from_slice(row);
+                }
+            }
+        }
+        out
+    }
+
+    /// Like [`Self::blueprint_u8`] for `f64` components, e.g.
+    /// `TimePanelBlueprint:playback_speed`.
+    pub fn blueprint_f64(&self, component: &str) -> Vec<f64> {
+        let mut out = Vec::new();
+        for chunk in &self.blueprint {
+            if let Some(d) = chunk
+                .component_descriptors()
+                .find(|d| d.component.as_str() == component)
+            {
+                for row in chunk.iter_slices::<f64>(d.component) {
+                    out.extend_from_slice(row);
+                }
+            }
+        }
+        out
+    }
+
+    /// The `sim_time` of every row of every chunk that is not static, ns.
+    pub fn data_times(&self) -> Vec<i64> {
+        let timeline = rerun::TimelineName::from(quakesway_app::recording::TIMELINE);
+        self.chunks
+            .iter()
+            .filter(|c| !c.is_static())
+            .filter_map(|c| c.timelines().get(&timeline).map(|t| t.times_raw().to_vec()))
+            .flatten()
+            .collect()
+    }
+
     /// How many rows of `entity` hold `component`.
     pub fn row_count(&self, entity: &str, component: &str) -> usize {
         let timeline = rerun::TimelineName::from(quakesway_app::recording::TIMELINE);

@@ -42,7 +42,8 @@ pub struct RunArgs {
         help_heading = "Recording"
     )]
     pub connect: Option<String>,
-    /// Record every simulation step while any contact is active, not only the output-rate frames.
+    /// Record every simulation step around a lively contact (one that starts, or whose overlap
+    /// or force changes), not only the output-rate frames.
     #[arg(
         long,
         value_name = "BOOL",
@@ -51,13 +52,13 @@ pub struct RunArgs {
         help_heading = "Recording"
     )]
     pub every_step_during_contact: bool,
+    /// How much of the approach to a contact is recorded at step resolution before it starts, s.
+    #[arg(long, value_name = "SECS", default_value_t = 0.02, help_heading = "Recording")]
+    pub pre_roll_secs: f64,
     /// The absolute view: the room moves with the floor's displacement (from the record by
     /// baseline-corrected double integration).
     #[arg(long, help_heading = "Recording")]
     pub absolute: bool,
-    /// Length of a contact force arrow per kN, m.
-    #[arg(long, value_name = "M", default_value_t = 1.0, help_heading = "Recording")]
-    pub arrow_m_per_kn: f64,
     /// LZ4-compress the --rrd recording: 31-45 % smaller, up to about 15 % slower.
     #[arg(long, help_heading = "Recording")]
     pub compress: bool,
@@ -87,17 +88,13 @@ impl RunArgs {
     }
 
     fn recording_options(&self, targets: usize) -> anyhow::Result<RecordingOptions> {
-        if !(self.arrow_m_per_kn.is_finite() && self.arrow_m_per_kn > 0.0) {
-            return Err(super::InvalidInput(format!(
-                "--arrow-m-per-kn must be a positive number, got {}",
-                self.arrow_m_per_kn
-            ))
-            .into());
+        if !(self.pre_roll_secs.is_finite() && (0.0..=1.0).contains(&self.pre_roll_secs)) {
+            anyhow::bail!("--pre-roll-secs {}: must be between 0 and 1 s", self.pre_roll_secs);
         }
         Ok(RecordingOptions {
             every_step_during_contact: self.every_step_during_contact,
+            pre_roll_secs: self.pre_roll_secs,
             absolute_view: self.absolute,
-            force_arrow_m_per_n: self.arrow_m_per_kn * 1e-3,
             compress: self.compress,
             // Several targets of one run are one recording.
             recording_id: self

@@ -1,7 +1,6 @@
 use std::sync::Arc;
 
-use rerun::external::arrow::array::{ArrayRef, FixedSizeListArray, Float32Array, Float64Array, ListArray};
-use rerun::external::arrow::buffer::OffsetBuffer;
+use rerun::external::arrow::array::{ArrayRef, FixedSizeListArray, Float32Array, Float64Array};
 use rerun::external::arrow::datatypes::DataType;
 use rerun::{
     ComponentDescriptor, Loggable as _, SerializationResult, SerializedComponentBatch, SerializedComponentColumn,
@@ -22,25 +21,6 @@ impl ArrowColumns {
         let rows = flat.len() / (3 * per_row.max(1));
         SerializedComponentBatch::new(Self::vec3_array(flat), descriptor)
             .partitioned(std::iter::repeat_n(per_row, rows))
-    }
-
-    /// One line strip of `points` 3-vectors per row.
-    pub fn strips(
-        flat: Vec<f32>,
-        points: usize,
-        descriptor: ComponentDescriptor,
-    ) -> SerializationResult<SerializedComponentColumn> {
-        let rows = flat.len() / (3 * points.max(1));
-        let DataType::List(field) = rerun::components::LineStrip3D::arrow_datatype() else {
-            unreachable!("a line strip is a list of 3-vectors")
-        };
-        let strips: ArrayRef = Arc::new(ListArray::new(
-            field,
-            OffsetBuffer::from_lengths(std::iter::repeat_n(points, rows)),
-            Self::vec3_array(flat),
-            None,
-        ));
-        SerializedComponentBatch::new(strips, descriptor).partitioned(std::iter::repeat_n(1, rows))
     }
 
     /// `f64` scalars, `per_row` of them per row.

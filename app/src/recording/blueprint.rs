@@ -7,7 +7,10 @@ use rerun::blueprint::{
 use rerun::external::re_log_types::{BlueprintActivationCommand, LogMsg, StoreKind};
 use rerun::external::re_sdk_types::blueprint::archetypes::{EyeControls3D, TimeAxis};
 use rerun::external::re_sdk_types::blueprint::components::TimeRange;
-use rerun::{EntityPath, RecordingStream, RecordingStreamBuilder};
+use rerun::blueprint::components::{LoopMode, PlayState};
+use rerun::components::AggregationPolicy;
+use rerun::external::re_log_types::TimeInt;
+use rerun::{EntityPath, RecordingStream, RecordingStreamBuilder, SeriesLines};
 
 use super::{EntityPaths, TIMELINE};
 
@@ -22,6 +25,15 @@ pub(crate) struct Eye {
 }
 
 impl Eye {
+    /// An eye 3.5 m south-west of and above `point_m`, looking at it.
+    pub fn close_to(point_m: [f64; 3]) -> Self {
+        let [x, y, z] = point_m;
+        Self {
+            position_m: [x - 2.2, y - 2.2, z + 1.6].map(|c| c as f32),
+            look_target_m: [x, y, z].map(|c| c as f32),
+        }
+    }
+
     /// An eye south of and above the box `min_m`..`max_m` on the floor
     /// (where the operators are and go), looking down at its centre at
     /// 35°, far enough back to see all of it.
@@ -52,7 +64,30 @@ impl Eye {
 /// API cannot say, that every plot shows the whole run and where the 3D
 /// view's eye starts, is added by the recording itself.)
 pub fn default_blueprint(operators: &[String]) -> Blueprint {
-    layout(operators).0
+    layout(operators, None).0
+}
+
+/// Where a blueprint opens the viewer: at a time, following an operator
+/// (a collision, for `quakesway view --at` and `--worst`).
+#[derive(Clone, Debug, PartialEq)]
+pub(crate) struct Focus {
+    /// The time to open at, s.
+    pub secs: f64,
+    /// The operator the second 3D view follows.
+    pub operator: Option<String>,
+    /// Where the collision is, m (floor frame), to aim the eyes at.
+    pub point_m: Option<[f64; 3]>,
+}
+
+impl Focus {
+    /// Half the time selection around the focus, s: the approach, the
+    /// impact and the rebound of a collision.
+    pub const HALF_WINDOW_SECS: f64 = 0.25;
+    /// How much of the run after the focus a focused viewer gets, s.
+    pub const AFTER_SECS: f64 = 1.5;
+    /// Playback speed in the selection: 0.5 s of simulated time plays over
+    /// 10 s, slow enough to follow an impact.
+    pub const PLAYBACK_SPEED: f64 = 0.05;
 }
 
 /// Sends the default blueprint to `rec` and makes it active, with every plot
@@ -61,7 +96,19 @@ pub fn default_blueprint(operators: &[String]) -> Blueprint {
 /// blueprint API of 0.36 does not set, so it is logged into the blueprint
 /// store beside the layout; so is where the 3D view's eye starts.
 pub(crate) fn send_default_blueprint(rec: &RecordingStream, operators: &[String], eye: Eye) -> anyhow::Result<()> {
-    let (blueprint, plots, scene) = layout(operators);
+    send_blueprint(rec, operators, eye, None, true)
+}
+
+/// Sends the default blueprint, or with `focus` the one that opens at a
+/// collision, and makes it active (and the default, if `make_default`).
+pub(crate) fn send_blueprint(
+    rec: &RecordingStream,
+    operators: &[String],
+    eye: Eye,
+    focus: Option<&Focus>,
+    make_default: bool,
+) -> anyhow::Result<()> {
+    let (blueprint, plots, scenes) = layout(operators, focus);
     let application_id = rec
         .store_info()
         .map(|info| info.application_id().clone())
@@ -72,7 +119,7 @@ pub(crate) fn send_default_blueprint(rec: &RecordingStream, operators: &[String]
         &capture,
         BlueprintActivation {
             make_active: true,
-            make_default: true,
+            make_default,
         },
     )?;
     let mut messages = Vec::new();
@@ -93,14 +140,23 @@ pub(crate) fn send_default_blueprint(rec: &RecordingStream, operators: &[String]
             &TimeAxis::update_fields().with_view_range(TimeRange(rerun::datatypes::TimeRange::EVERYTHING)),
         )?;
     }
-    if let Some(scene) = scene {
-        axes.log(
-            scene.join(&EntityPath::from("EyeControls3D")),
-            &EyeControls3D::update_fields()
-                .with_position(eye.position_m)
-                .with_look_target(eye.look_target_m)
-                .with_eye_up([0.0, 0.0, 1.0]),
-        )?;
+    for (k, scene) in scenes.iter().enumerate() {
+        let mut controls = EyeControls3D::update_fields()
+            .with_position(eye.position_m)
+            .with_look_target(eye.look_target_m)
+            .with_eye_up([0.0, 0.0, 1.0]);
+        // The second view of a focus follows the operator in the collision.
+        if k == 1
+            && let Some(op) = focus.and_then(|f| f.operator.as_deref())
+        {
+            let body = EntityPaths::operator(op, "body");
+            let close = focus.and_then(|f| f.point_m).map(|p| Eye::close_to(p).position_m);
+            controls = controls.with_tracking_entity(body.to_string());
+            if let Some(position) = close {
+                controls = controls.with_position(position);
+            }
+        }
+        axes.log(scene.join(&EntityPath::from("EyeControls3D")), &controls)?;
     }
     messages.extend(
         axes_captured
@@ -112,21 +168,37 @@ pub(crate) fn send_default_blueprint(rec: &RecordingStream, operators: &[String]
     Ok(())
 }
 
-/// The layout, the blueprint paths of its time series views, and that of
-/// its 3D view.
-fn layout(operators: &[String]) -> (Blueprint, Vec<EntityPath>, Option<EntityPath>) {
+/// The layout, the blueprint paths of its time series views, and those of
+/// its 3D views (the room, and with a focus the view following an operator).
+fn layout(operators: &[String], focus: Option<&Focus>) -> (Blueprint, Vec<EntityPath>, Vec<EntityPath>) {
     let mut plots = Vec::new();
     let mut plot = |view: TimeSeriesView| -> ContainerLike {
+        // The minimum and maximum within each pixel: a force spike of a
+        // few steps shows at its height however far the plot is zoomed out
+        // (the viewer's default averages it away).
+        let view = view.with_defaults(&SeriesLines::update_fields().with_aggregation_policy(AggregationPolicy::MinMax));
         let view = ContainerLike::from(view);
         if let ContainerLike::View(v) = &view {
             plots.push(v.blueprint_path());
         }
         view
     };
-    let scene: ContainerLike = Spatial3DView::new("Room").with_origin(EntityPaths::WORLD).into();
-    let scene_path = match &scene {
-        ContainerLike::View(v) => Some(v.blueprint_path()),
-        _ => None,
+    let mut scene_paths = Vec::new();
+    let mut scene_view = |view: Spatial3DView| -> ContainerLike {
+        let view = ContainerLike::from(view);
+        if let ContainerLike::View(v) = &view {
+            scene_paths.push(v.blueprint_path());
+        }
+        view
+    };
+    let room = scene_view(Spatial3DView::new("Room").with_origin(EntityPaths::WORLD));
+    let scene: ContainerLike = match focus.and_then(|f| f.operator.as_deref()) {
+        Some(op) => Horizontal::new([
+            room,
+            scene_view(Spatial3DView::new(format!("Following {op}")).with_origin(EntityPaths::WORLD)),
+        ])
+        .into(),
+        None => room,
     };
     let notes: ContainerLike = Tabs::new([
         TextLogView::new("Events").with_origin(EntityPaths::EVENTS).into(),
@@ -161,6 +233,14 @@ fn layout(operators: &[String]) -> (Blueprint, Vec<EntityPath>, Option<EntityPat
         )
     }))
     .with_name("Contact force");
+    let contacts = Tabs::new([
+        ("force", "Contacts: normal and tangential force (N)"),
+        ("overlap", "Contacts: overlap (mm)"),
+        ("closing_speed", "Contacts: closing speed (m/s)"),
+        ("impulse", "Contacts: normal impulse (N·s)"),
+    ].map(|(leaf, title)| plot(TimeSeriesView::new(title).with_origin(EntityPaths::contact_series_of_all(leaf)))))
+    .with_name("Contacts");
+    let forces = Tabs::new([ContainerLike::from(forces), ContainerLike::from(contacts)]).with_name("Forces");
     let posture = Tabs::new(operators.iter().map(|name| {
         ContainerLike::from(
             Horizontal::new([
@@ -187,8 +267,19 @@ fn layout(operators: &[String]) -> (Blueprint, Vec<EntityPath>, Option<EntityPat
         .with_row_shares([3.0, 1.5, 1.5])
         .into();
 
+    let mut time_panel = TimePanel::new().with_timeline(TIMELINE);
+    if let Some(f) = focus {
+        // Loop slowly over the collision: the time cursor is there when
+        // the viewer opens, and the impact plays out again and again.
+        let ns = |secs: f64| TimeInt::new_temporal((secs.max(0.0) * 1e9).round() as i64);
+        time_panel = time_panel
+            .with_time_selection(ns(f.secs - Focus::HALF_WINDOW_SECS)..=ns(f.secs + Focus::HALF_WINDOW_SECS))
+            .with_loop_mode(LoopMode::Selection)
+            .with_play_state(PlayState::Playing)
+            .with_playback_speed(Focus::PLAYBACK_SPEED);
+    }
     let blueprint = Blueprint::new(Horizontal::new([left, right]).with_column_shares([1.0, 1.0]))
         .with_auto_views(false)
-        .with_time_panel(TimePanel::new().with_timeline(TIMELINE));
-    (blueprint, plots, scene_path)
+        .with_time_panel(time_panel);
+    (blueprint, plots, scene_paths)
 }

@@ -16,31 +16,43 @@ use rerun::{EntityPath, EntityPathPart};
 /// - `world/rest_outline`: the floor's outline where it stands at rest (the
 ///   absolute view only).
 /// - `legend`: a text document with the colours and the force arrow scale.
+/// The blueprint plots every series with min/max aggregation, so a peak
+/// shows at any zoom.
 ///
-/// Per frame (the output rate, and every step while a contact is active;
-/// the extra steps hold the operators in contact):
-/// - `world/room/operators/<name>/body`, three archetypes on one entity:
-///   head, hip and foot spheres of their particle radii (`Ellipsoids3D`);
-///   the trunk and legs, a line strip head → hip → foot labelled with the
-///   name (`LineStrips3D`); and, at the output rate, the centre of pressure
-///   on the floor (`Points3D`). Spheres and links are coloured by state:
-///   standing, walking, falling, down (the colour is logged when the state
-///   changes).
-/// - `world/room/contacts`: one arrow per active contact at its contact
-///   point, the force on the first particle, scaled and coloured by pair
-///   kind (logged while contacts are active, then once empty).
+/// Per frame (the output rate, plus the steps around every lively contact:
+/// a new one, or one whose overlap or force changes within 50 ms, with a
+/// 20 ms pre-roll of the steps before it starts; resting contacts stay at
+/// the output rate):
+/// - `world/room/operators/<name>/body`, the operator drawn as a person:
+///   legs (foot → hip) and trunk (hip → neck) as capsules (`Capsules3D`),
+///   their radii from mass and length at the density of water, and the head
+///   as a sphere (`Ellipsoids3D`), in the operator's own colour, brighter or
+///   darker by state (standing, walking, falling, down); and, at the output
+///   rate, the centre of pressure on the floor (`Points3D`).
+/// - `world/room/operators/<name>/contact_spheres`: the head, hip and foot
+///   particles at their contact radii, translucent (a layer to switch on).
+/// - `world/room/contacts/<operator>.<particle>--<other>`: one entity per
+///   contact episode (a repeat of the same pair gets `_2`, `_3`): an arrow
+///   on each party at the contact point, its length growing by
+///   0.15 m per decade of force above 100 N and capped at 0.6 m, labelled
+///   with the pair and the force (`head ↔ "console-3" 9.2 kN`); cleared
+///   when the episode ends.
+/// - `series/contacts/{force,overlap,closing_speed,impulse}/<episode>`: each
+///   episode's normal and tangential force (N), overlap (mm), closing speed
+///   (m/s) and impulse (N·s), at the rows the episode was logged at, with a
+///   zero row at its end.
 /// - `world/room`: the floor's displacement as a translation (the absolute
 ///   view only).
 /// - `series/<name>/contact_force/{head,hip,foot}`: body-body and
 ///   body-obstacle contact force in the body frame: forward-backward,
-///   left-right, vertical, N; at the output rate, and of the extra frames
-///   those where the force is not zero, with the zero frames just before and
-///   after each contact (a line plot is the same as of every frame).
+///   left-right, vertical, N; only the rows where the force is not zero, with
+///   the zero rows just before and after (a line plot is the same as of
+///   every row, and a particle that never touches logs nothing).
 /// - `series/<name>/floor_impact/{head,hip}`: the same for floor impacts after
 ///   a fall.
 /// - `series/<name>/head_acceleration`: the free-head acceleration of
 ///   MODEL.md §8 (resultant contact force on the head over the head mass), g;
-///   in every frame of the operator (the output rate and its contact windows).
+///   sparse in the same way.
 /// - `series/<name>/angles`: θ1 and θ2 forward-backward, θ1 and θ2
 ///   left-right, degrees (at the output rate: smooth on that scale).
 /// - `series/<name>/cop`: CoP displacement from its reference in the body
@@ -104,6 +116,29 @@ impl EntityPaths {
     /// `world/room/operators/<operator>/<leaf>`: `body`, `route` or `goal`.
     pub fn operator(operator: &str, leaf: &str) -> EntityPath {
         Self::join(&["world", "room", "operators"], operator, &[leaf])
+    }
+
+    /// `world/room/contacts/<episode>`: one contact episode, named
+    /// `<operator>.<particle>--<other>` (see [`Self`]).
+    pub fn contact(episode: &str) -> EntityPath {
+        Self::join(&["world", "room", "contacts"], episode, &[])
+    }
+
+    /// `series/contacts/<leaf>/<episode>`: a series of one contact episode,
+    /// `leaf` one of `force`, `overlap`, `closing_speed` and `impulse` (one
+    /// subtree per quantity, so that a plot shows one unit).
+    pub fn contact_series(leaf: &str, episode: &str) -> EntityPath {
+        Self::join(&["series", "contacts", leaf], episode, &[])
+    }
+
+    /// `series/contacts/<leaf>`: the series of every episode.
+    pub fn contact_series_of_all(leaf: &str) -> EntityPath {
+        EntityPath::from(format!("series/contacts/{leaf}").as_str())
+    }
+
+    /// `world/room/operators/<operator>/contact_spheres`.
+    pub fn contact_spheres(operator: &str) -> EntityPath {
+        Self::operator(operator, "contact_spheres")
     }
 
     /// `series/<operator>`.

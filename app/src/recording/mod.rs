@@ -14,6 +14,7 @@
 
 mod arrow_columns;
 mod blueprint;
+mod contact_episodes;
 mod entity_paths;
 mod fan_out_sink;
 mod frame_block;
@@ -21,12 +22,15 @@ mod grpc_guard;
 mod grpc_link;
 mod operator_track;
 mod palette;
+mod recorded_contacts;
 mod recording_options;
 mod recording_target;
 mod recording_worker;
 mod rerun_sink;
 mod rrd_writer;
+mod sparse_series;
 mod static_scene;
+mod step_triage;
 mod viewer_launch;
 mod viewer_unavailable;
 mod worker_message;
@@ -37,7 +41,7 @@ pub use fan_out_sink::FanOutSink;
 pub use recording_options::RecordingOptions;
 pub use recording_target::RecordingTarget;
 pub use rerun_sink::RerunSink;
-pub use viewer_launch::{ViewFocus, open_viewer};
+pub use viewer_launch::{ViewFocus, focused_copy, open_viewer, write_focused_copy};
 pub use viewer_unavailable::ViewerUnavailable;
 
 /// The Rerun SDK version recordings are written with; a viewer must share

@@ -1,14 +1,20 @@
 use quakesway_sim::operator::{OperatorMode, ParticleKind};
+use quakesway_sim::scenario::ResolvedOperator;
 use rerun::EntityPath;
 
 use super::EntityPaths;
+use super::sparse_series::SparseSeries;
 
 /// One operator as the recording worker follows it: its per-frame entities,
 /// built once, and what was last logged for it.
 #[derive(Clone, Debug)]
 pub(crate) struct OperatorTrack {
-    /// Head, hip and foot spheres, legs and trunk, centre of pressure.
+    /// Legs and trunk, head, centre of pressure.
     pub body: EntityPath,
+    /// Head, hip and foot contact spheres.
+    pub contact_spheres: EntityPath,
+    /// Head radius, m: where the trunk ends below the head's centre.
+    pub head_radius_m: f64,
     /// Contact force per particle (head, hip, foot).
     pub contact_force: [EntityPath; 3],
     /// Floor impact force of head and hip.
@@ -21,35 +27,31 @@ pub(crate) struct OperatorTrack {
     pub cop_displacement: EntityPath,
     /// The state whose colour the body has.
     pub mode: Option<OperatorMode>,
-    /// Whether the last row of each contact force series was not zero.
-    pub force_shown: [bool; 3],
-    /// Whether each contact force series has its first row.
-    pub force_started: [bool; 3],
-    /// Time of the operator's last frame when it was left out of a contact
-    /// force series (a zero), s: the zero row logged before a contact.
-    pub force_unlogged_secs: [Option<f64>; 3],
-    /// Whether head and hip were last touching the floor.
-    pub floor_impact_shown: [bool; 2],
-    /// Like [`Self::force_unlogged_secs`], for the floor impacts.
-    pub floor_unlogged_secs: [Option<f64>; 2],
+    /// Rows of each contact force series logged so far.
+    pub contact_force_rows: [SparseSeries; 3],
+    /// Rows of each floor impact series logged so far.
+    pub floor_impact_rows: [SparseSeries; 2],
+    /// Rows of the free-head acceleration logged so far.
+    pub head_acceleration_rows: SparseSeries,
 }
 
 impl OperatorTrack {
-    /// Operator `name`, nothing logged yet.
-    pub fn new(name: &str) -> Self {
+    /// Operator `op`, nothing logged yet.
+    pub fn new(op: &ResolvedOperator) -> Self {
+        let name = &op.name;
         Self {
             body: EntityPaths::operator(name, "body"),
+            contact_spheres: EntityPaths::contact_spheres(name),
+            head_radius_m: op.body.head_radius_m,
             contact_force: ParticleKind::ALL.map(|k| EntityPaths::contact_force(name, k)),
             floor_impact: [ParticleKind::Head, ParticleKind::Hip].map(|k| EntityPaths::floor_impact(name, k)),
             head_acceleration: EntityPaths::head_acceleration(name),
             angles: EntityPaths::angles(name),
             cop_displacement: EntityPaths::cop_displacement(name),
             mode: None,
-            force_shown: [false; 3],
-            force_started: [false; 3],
-            force_unlogged_secs: [None; 3],
-            floor_impact_shown: [false; 2],
-            floor_unlogged_secs: [None; 2],
+            contact_force_rows: [SparseSeries::default(); 3],
+            floor_impact_rows: [SparseSeries::default(); 2],
+            head_acceleration_rows: SparseSeries::default(),
         }
     }
 }

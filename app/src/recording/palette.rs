@@ -8,16 +8,6 @@ use quakesway_sim::scenario::FurnitureKind;
 pub(crate) struct Palette;
 
 impl Palette {
-    /// An operator's body by what it is doing.
-    pub(crate) fn mode(mode: OperatorMode) -> u32 {
-        match mode {
-            OperatorMode::Standing => 0x2c_a0_2c_ff,
-            OperatorMode::Walking => 0x1f_77_b4_ff,
-            OperatorMode::Falling => 0xff_7f_0e_ff,
-            OperatorMode::Down => 0xd6_27_28_ff,
-        }
-    }
-
     /// A contact arrow by pair kind.
     pub(crate) fn contact(kind: PairKind) -> u32 {
         match kind {
@@ -61,6 +51,30 @@ impl Palette {
             0xbc_bd_22_ff,
         ];
         CYCLE[index % CYCLE.len()]
+    }
+
+    /// Operator `index`'s body while `mode`: its own colour, full while it
+    /// walks, a little darker while it stands, lighter (towards white) while
+    /// it falls, and dark once down, so that who is who and what each is
+    /// doing both show.
+    pub(crate) fn operator_in(index: usize, mode: OperatorMode) -> u32 {
+        let rgba = Self::operator(index);
+        let [r, g, b] = [24, 16, 8].map(|shift| f64::from((rgba >> shift) & 0xff));
+        let shade = |c: f64| -> u32 {
+            let v = match mode {
+                OperatorMode::Walking => c,
+                OperatorMode::Standing => 0.8 * c,
+                OperatorMode::Falling => c + 0.5 * (255.0 - c),
+                OperatorMode::Down => 0.45 * c,
+            };
+            v.round().clamp(0.0, 255.0) as u32
+        };
+        (shade(r) << 24) | (shade(g) << 16) | (shade(b) << 8) | 0xff
+    }
+
+    /// An operator's contact spheres: its own colour, mostly transparent.
+    pub(crate) fn contact_spheres(index: usize) -> u32 {
+        (Self::operator(index) & 0xffff_ff00) | 0x50
     }
 
     /// Forward-backward, left-right and vertical series.

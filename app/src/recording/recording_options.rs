@@ -1,17 +1,19 @@
 /// How a run is recorded.
 #[derive(Clone, Debug, PartialEq)]
 pub struct RecordingOptions {
-    /// Log every simulation step while any contact is active, not only the
+    /// Log every simulation step around a lively contact (one that starts,
+    /// or whose overlap or force changes within 50 ms), not only the
     /// output-rate frames, so that a collision can be stepped through at full
-    /// resolution. Default: true.
+    /// resolution; a resting contact stays at the output rate. Default: true.
     pub every_step_during_contact: bool,
+    /// With [`Self::every_step_during_contact`]: how much of the approach to
+    /// a contact is logged at step resolution before it starts, s. Default:
+    /// 0.02 s, about an arm's length at walking speed; 0 logs none.
+    pub pre_roll_secs: f64,
     /// The absolute view: the room and everything in it move with the floor's
     /// displacement (baseline-corrected double integration of the record)
     /// instead of standing still in the floor frame. Default: false.
     pub absolute_view: bool,
-    /// Length of a contact force arrow per newton, m/N. Default: 1 mm/N (1 m
-    /// per kN); the legend in the recording states it.
-    pub force_arrow_m_per_n: f64,
     /// The Rerun application id: recordings of one application share
     /// blueprints in the viewer. Default: `quakesway`.
     pub application_id: String,
@@ -36,8 +38,8 @@ impl Default for RecordingOptions {
     fn default() -> Self {
         Self {
             every_step_during_contact: true,
+            pre_roll_secs: 0.02,
             absolute_view: false,
-            force_arrow_m_per_n: 1e-3,
             application_id: "quakesway".to_owned(),
             recording_id: None,
             recording_name: None,

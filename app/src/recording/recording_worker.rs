@@ -2,17 +2,17 @@ use std::sync::mpsc::{Receiver, SyncSender};
 
 use anyhow::Context as _;
 use glam::{DVec2, DVec3};
-use quakesway_sim::contact::ActiveContact;
 use quakesway_sim::ground_motion::GroundDisplacement;
 use quakesway_sim::injury::Severity;
 use quakesway_sim::operator::ParticleKind;
 use quakesway_sim::runner::{Event, EventKind, OperatorFrame, OperatorSummary, Summary};
 use rerun::{
-    Arrows3D, Ellipsoids3D, EntityPath, LineStrips3D, Points3D, RecordingStream, Scalars, SerializedComponentColumn,
+    Capsules3D, Ellipsoids3D, EntityPath, Points3D, Quaternion, RecordingStream, Scalars, SerializedComponentColumn,
     TextDocument, TextLog, TextLogLevel, TimeColumn, Transform3D,
 };
 
 use super::arrow_columns::ArrowColumns;
+use super::contact_episodes::ContactEpisodes;
 use super::blueprint::send_default_blueprint;
 use super::frame_block::FrameBlock;
 use super::operator_track::OperatorTrack;
@@ -25,17 +25,18 @@ use crate::output::{hic_text, text_summary};
 /// The recording thread: turns frame blocks into columns for the Rerun SDK.
 ///
 /// What changes rarely is logged only when it changes (the viewer shows the
-/// latest value at any time): an operator's colour, the contact arrows
-/// (while contacts are active, then once empty). The contact force and
-/// floor impact series have the output-rate rows and, of the extra rows,
-/// those where the force is not zero with a zero before and after, so that
-/// a plot is the same as with every row.
+/// latest value at any time): an operator's colour, a contact's arrows. The
+/// series that are mostly zero (contact forces, floor impacts, the free-head
+/// acceleration) have only their non-zero rows and the zeros around them
+/// ([`SparseSeries`](super::sparse_series::SparseSeries)), so that a plot is
+/// the same as with every row; every contact episode is its own entity
+/// ([`ContactEpisodes`]).
 pub(crate) struct RecordingWorker {
     rec: RecordingStream,
     options: RecordingOptions,
     operators: Vec<OperatorTrack>,
     displacement: Option<GroundDisplacement>,
-    contacts_shown: bool,
+    episodes: ContactEpisodes,
     frames: u64,
 }
 
@@ -50,7 +51,7 @@ impl RecordingWorker {
             options,
             operators: Vec::new(),
             displacement: None,
-            contacts_shown: false,
+            episodes: ContactEpisodes::new(Vec::new(), Vec::new()),
             frames: 0,
         }
     }
@@ -92,11 +93,13 @@ impl RecordingWorker {
             .log(&self.rec, &self.options, &displacement)
             .context("cannot log the room")?;
         self.displacement = self.options.absolute_view.then_some(displacement);
-        self.operators = names.iter().map(|n| OperatorTrack::new(n)).collect();
+        self.operators = scene.operators.iter().map(OperatorTrack::new).collect();
+        self.episodes = ContactEpisodes::new(names, scene.boxes.iter().map(|b| b.name.clone()).collect());
         Ok(())
     }
 
     fn end(&mut self, summary: &Summary) -> anyhow::Result<()> {
+        self.episodes.finish(&self.rec, summary.duration_secs)?;
         self.rec
             .log_static(EntityPaths::SUMMARY, &TextDocument::new(text_summary(summary)))?;
         for op in &summary.operators {
@@ -168,7 +171,7 @@ impl RecordingWorker {
                     .with_context(|| format!("cannot log operator {op}"))?;
             }
         }
-        self.contacts(block)?;
+        self.episodes.log_block(&self.rec, block)?;
         if let Some(d) = &self.displacement {
             let translations = block.times_secs.iter().map(|&t| f32x3(d.at(t).to_array()));
             self.rec.send_columns(
@@ -194,63 +197,76 @@ impl RecordingWorker {
         let rec = &self.rec;
         let frames = || rows.iter().map(|(_, o)| *o);
 
-        // Head, hip, foot: the spheres' centres, and (the same points) the
-        // line strip of the trunk and legs.
+        // The body: legs (foot to hip) and trunk (hip to neck) as capsules
+        // and the head as a sphere; and, translucent, the contact spheres.
+        let n = rows.len();
+        let mut lengths = Vec::with_capacity(2 * n);
+        let mut translations = Vec::with_capacity(2 * n);
+        let mut quaternions = Vec::with_capacity(2 * n);
+        let mut heads = Vec::with_capacity(n);
+        for o in frames() {
+            let [head, hip, foot] = o.particle_m;
+            let up = (head - hip).try_normalize().unwrap_or(DVec3::Z);
+            let neck = head - state.head_radius_m * up;
+            for (start, end) in [(foot, hip), (hip, neck)] {
+                let (length, translation, quaternion) = capsule(start, end);
+                lengths.push(length);
+                translations.push(translation);
+                quaternions.push(quaternion);
+            }
+            heads.push(f32x3(head.to_array()));
+        }
+        let columns: Vec<SerializedComponentColumn> = Capsules3D::update_fields()
+            .with_lengths(lengths)
+            .with_translations(translations)
+            .with_quaternions(quaternions)
+            .columns(std::iter::repeat_n(2, n))?
+            .chain(
+                Ellipsoids3D::update_fields()
+                    .with_centers(heads)
+                    .columns_of_unit_batches()?,
+            )
+            .collect();
+        rec.send_columns(state.body.clone(), [times.clone()], columns)?;
         let points: Vec<f32> = frames()
             .flat_map(|o| o.particle_m.map(|p| f32x3(p.to_array())))
             .flatten()
             .collect();
-        let columns = [
-            ArrowColumns::vec3(points.clone(), 3, Ellipsoids3D::descriptor_centers())?,
-            ArrowColumns::strips(points, 3, LineStrips3D::descriptor_strips())?,
-        ];
-        rec.send_columns(state.body.clone(), [times.clone()], columns)?;
-
-        // The free-head acceleration in every row: it is zero but in a
-        // contact, whose rows are all here, and its peak is what HIC15 and
-        // the 3 ms clip are judged on.
-        let head_g: Vec<f64> = frames().map(|o| o.head_acceleration_g).collect();
         rec.send_columns(
-            state.head_acceleration.clone(),
+            state.contact_spheres.clone(),
             [times],
-            [ArrowColumns::scalars(head_g, 1)?],
+            [ArrowColumns::vec3(points, 3, Ellipsoids3D::descriptor_centers())?],
         )?;
 
-        // Contact forces: every output-rate row, and every extra row where
-        // the force is not zero, with the zero rows just before and after
-        // each contact. A line plot of that is the plot of every row; the
-        // peaks are all there. (Rows only around contacts would be enough in
-        // principle, but the viewer averages the points within a pixel when
-        // zoomed out and would draw a ramp from the last zero long before.)
+        // The free-head acceleration and the contact forces: the rows that
+        // are not zero and the zeros around them (see `SparseSeries`); in
+        // contact, every step the operator is logged, so the peaks that
+        // HIC15 and the 3 ms clip are judged on are all there.
+        let mut at = Vec::new();
+        let mut values = Vec::new();
+        for (f, o) in rows {
+            state
+                .head_acceleration_rows
+                .offer(block.times_secs[*f], [o.head_acceleration_g], &mut at, &mut values);
+        }
+        if !at.is_empty() {
+            rec.send_columns(
+                state.head_acceleration.clone(),
+                [time_column(at)],
+                [ArrowColumns::scalars(values, 1)?],
+            )?;
+        }
         for k in 0..3 {
             let mut at = Vec::new();
             let mut values = Vec::new();
-            let mut shown = state.force_shown[k];
-            let mut unlogged = state.force_unlogged_secs[k];
             for (f, o) in rows {
-                let t = block.times_secs[*f];
-                let force = o.contact_force_body_n[k];
-                let nonzero = force != DVec3::ZERO;
-                let first = !state.force_started[k];
-                if nonzero
-                    && !shown
-                    && let Some(before) = unlogged
-                {
-                    at.push(before);
-                    values.extend([0.0; 3]);
-                }
-                if nonzero || shown || first || block.on_output_rate[*f] {
-                    at.push(t);
-                    values.extend(force.to_array());
-                    state.force_started[k] = true;
-                    unlogged = None;
-                } else {
-                    unlogged = Some(t);
-                }
-                shown = nonzero;
+                state.contact_force_rows[k].offer(
+                    block.times_secs[*f],
+                    o.contact_force_body_n[k].to_array(),
+                    &mut at,
+                    &mut values,
+                );
             }
-            state.force_shown[k] = shown;
-            state.force_unlogged_secs[k] = unlogged;
             if !at.is_empty() {
                 rec.send_columns(
                     state.contact_force[k].clone(),
@@ -308,7 +324,8 @@ impl RecordingWorker {
         Ok(())
     }
 
-    /// The colour of the body, logged when the state changes.
+    /// The colour of the body, logged when the state changes: the
+    /// operator's own colour, its brightness by state.
     fn mode_colours(&mut self, block: &FrameBlock, op: usize, rows: &Rows<'_>) -> anyhow::Result<()> {
         let state = &mut self.operators[op];
         let mut at = Vec::new();
@@ -317,17 +334,17 @@ impl RecordingWorker {
             if state.mode != Some(o.mode) {
                 state.mode = Some(o.mode);
                 at.push(block.times_secs[*f]);
-                colours.push(color(Palette::mode(o.mode)));
+                colours.push(color(Palette::operator_in(op, o.mode)));
             }
         }
         if at.is_empty() {
             return Ok(());
         }
-        let columns: Vec<SerializedComponentColumn> = Ellipsoids3D::update_fields()
+        let columns: Vec<SerializedComponentColumn> = Capsules3D::update_fields()
             .with_colors(colours.clone())
             .columns_of_unit_batches()?
             .chain(
-                LineStrips3D::update_fields()
+                Ellipsoids3D::update_fields()
                     .with_colors(colours)
                     .columns_of_unit_batches()?,
             )
@@ -336,38 +353,21 @@ impl RecordingWorker {
         Ok(())
     }
 
-    /// Floor impact forces of head and hip: at the output rate, and every
-    /// row while the particle touches the floor, with a zero row just before
-    /// and just after.
+    /// Floor impact forces of head and hip: the rows that are not zero and
+    /// the zeros around them.
     fn floor_impacts(&mut self, block: &FrameBlock, op: usize, rows: &Rows<'_>) -> anyhow::Result<()> {
         let state = &mut self.operators[op];
         for k in 0..2 {
             let mut at = Vec::new();
             let mut values = Vec::new();
-            let mut shown = state.floor_impact_shown[k];
-            let mut unlogged = state.floor_unlogged_secs[k];
             for (f, o) in rows {
-                let force = o.floor_force_body_n[k];
-                let touching = force != DVec3::ZERO;
-                let t = block.times_secs[*f];
-                if touching
-                    && !shown
-                    && let Some(before) = unlogged
-                {
-                    at.push(before);
-                    values.extend([0.0; 3]);
-                }
-                if touching || shown || block.on_output_rate[*f] {
-                    at.push(t);
-                    values.extend(force.to_array());
-                    unlogged = None;
-                } else {
-                    unlogged = Some(t);
-                }
-                shown = touching;
+                state.floor_impact_rows[k].offer(
+                    block.times_secs[*f],
+                    o.floor_force_body_n[k].to_array(),
+                    &mut at,
+                    &mut values,
+                );
             }
-            state.floor_unlogged_secs[k] = unlogged;
-            state.floor_impact_shown[k] = shown;
             if at.is_empty() {
                 continue;
             }
@@ -378,43 +378,6 @@ impl RecordingWorker {
                 Scalars::new(values).columns(std::iter::repeat_n(3, m))?,
             )?;
         }
-        Ok(())
-    }
-
-    /// Contact arrows: every frame with contacts, and one empty frame after.
-    fn contacts(&mut self, block: &FrameBlock) -> anyhow::Result<()> {
-        let scale = self.options.force_arrow_m_per_n;
-        let mut at = Vec::new();
-        let mut lengths = Vec::new();
-        let mut origins = Vec::new();
-        let mut vectors = Vec::new();
-        let mut colours = Vec::new();
-        for f in 0..block.len() {
-            let contacts = block.contacts_of(f);
-            if contacts.is_empty() && !self.contacts_shown {
-                continue;
-            }
-            at.push(block.times_secs[f]);
-            lengths.push(contacts.len());
-            for c in contacts {
-                origins.push(f32x3(c.point_m.to_array()));
-                vectors.push(f32x3((c.force_n * scale).to_array()));
-                colours.push(contact_colour(c));
-            }
-            self.contacts_shown = !contacts.is_empty();
-        }
-        if at.is_empty() {
-            return Ok(());
-        }
-        self.rec.send_columns(
-            EntityPaths::CONTACTS,
-            [time_column(at)],
-            Arrows3D::update_fields()
-                .with_origins(origins)
-                .with_vectors(vectors)
-                .with_colors(colours)
-                .columns(lengths)?,
-        )?;
         Ok(())
     }
 
@@ -449,9 +412,6 @@ fn cop_displacement_body(o: &OperatorFrame) -> [f64; 2] {
     [e.dot(forward), e.dot(forward.perp())]
 }
 
-fn contact_colour(c: &ActiveContact) -> rerun::Color {
-    color(Palette::contact(c.key.pair_kind()))
-}
 
 /// The findings' log level by the operator's severity.
 fn severity_level(severity: Severity) -> &'static str {
@@ -468,4 +428,15 @@ fn event_level(kind: &EventKind) -> &'static str {
         EventKind::ContactStarted { .. } | EventKind::ContactEnded { .. } => TextLogLevel::WARN,
         EventKind::Fell { .. } | EventKind::Down { .. } => TextLogLevel::ERROR,
     }
+}
+
+/// The capsule from `start` to `end`: its length, its first end, and the
+/// rotation taking +z (a capsule's axis in Rerun) to the direction.
+fn capsule(start: DVec3, end: DVec3) -> (f32, [f32; 3], Quaternion) {
+    let axis = end - start;
+    let rotation = axis
+        .try_normalize()
+        .map_or(glam::DQuat::IDENTITY, |d| glam::DQuat::from_rotation_arc(DVec3::Z, d));
+    let q = rotation.to_array().map(|c| c as f32);
+    (axis.length() as f32, f32x3(start.to_array()), Quaternion::from_xyzw(q))
 }

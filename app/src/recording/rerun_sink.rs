@@ -16,6 +16,7 @@ use super::grpc_link::GrpcLink;
 use super::recording_worker::RecordingWorker;
 use super::rrd_writer::RrdWriter;
 use super::static_scene::StaticScene;
+use super::step_triage::StepTriage;
 use super::worker_message::WorkerMessage;
 use super::{RecordingOptions, RecordingTarget, ViewerUnavailable, viewer_install_hint};
 
@@ -35,6 +36,7 @@ pub struct RerunSink {
     rrd: Option<RrdWriter>,
     grpc: Option<Arc<GrpcLink>>,
     block: FrameBlock,
+    triage: StepTriage,
     blocks_made: usize,
     block_started: Instant,
     frames_sent: u64,
@@ -110,6 +112,7 @@ impl RerunSink {
             .name("quakesway-rerun".to_owned())
             .spawn(move || RecordingWorker::new(rec, worker_options).run(rx, recycle))
             .context("cannot start the recording thread")?;
+        let triage = StepTriage::new(options.pre_roll_secs);
         Ok(Self {
             target,
             options,
@@ -119,6 +122,7 @@ impl RerunSink {
             rrd,
             grpc,
             block: FrameBlock::default(),
+            triage,
             blocks_made: 0,
             block_started: Instant::now(),
             frames_sent: 0,
@@ -362,10 +366,16 @@ impl FrameSink for RerunSink {
     }
 
     fn frame(&mut self, frame: &Frame) {
-        if !frame.on_output_rate && !self.options.every_step_during_contact {
+        if !self.options.every_step_during_contact && !frame.on_output_rate {
             return;
         }
-        self.block.push(frame);
+        let block = &mut self.block;
+        let every_step = self.options.every_step_during_contact;
+        self.triage.step(frame, |f, operators, lively| {
+            if every_step || f.on_output_rate {
+                block.push(f, operators, lively);
+            }
+        });
         if self.block_is_full() {
             self.send_block();
         }
@@ -379,7 +389,13 @@ impl FrameSink for RerunSink {
         self.options.every_step_during_contact
     }
 
+    fn every_step(&self) -> bool {
+        self.options.every_step_during_contact && self.options.pre_roll_secs > 0.0
+    }
+
     fn end(&mut self, summary: &Summary) {
+        let block = &mut self.block;
+        self.triage.flush(|f, operators, lively| block.push(f, operators, lively));
         self.send_block();
         self.send(WorkerMessage::End(Box::new(summary.clone())));
     }

@@ -5,11 +5,12 @@ use quakesway_sim::obstacle::{ObstacleBox, ObstacleKind};
 use quakesway_sim::operator::ParticleKind;
 use quakesway_sim::scenario::{ResolvedOperator, ResolvedScenario};
 use rerun::{
-    Arrows3D, Boxes3D, Ellipsoids3D, FillMode, LineStrips3D, Points3D, Quaternion, RecordingStream, Scalars,
+    Boxes3D, Capsules3D, Ellipsoids3D, FillMode, LineStrips3D, Points3D, Quaternion, RecordingStream, Scalars,
     SeriesLines, TextDocument, TimeColumn, ViewCoordinates,
 };
 
 use super::blueprint::Eye;
+use super::contact_episodes::ContactEpisodes;
 use super::palette::{Palette, color};
 use super::{EntityPaths, RecordingOptions, TIMELINE};
 
@@ -34,12 +35,11 @@ pub(crate) struct StaticScene {
     pub duration_secs: f64,
 }
 
-/// Line radius of the legs and trunk, m.
-const LINK_RADIUS_M: f32 = 0.03;
+/// Density of the body, kg/m³: about that of water (Dempster 1955), which
+/// sizes the legs' and the trunk's capsules from their masses and lengths.
+const BODY_DENSITY_KG_M3: f64 = 1000.0;
 /// Radius of the CoP marker, m.
 const COP_RADIUS_M: f32 = 0.04;
-/// Shaft radius of a contact arrow, m.
-const ARROW_RADIUS_M: f32 = 0.012;
 /// Floor slab thickness, m (below z = 0).
 const FLOOR_THICKNESS_M: f64 = 0.02;
 
@@ -88,10 +88,6 @@ impl StaticScene {
         for (i, op) in self.operators.iter().enumerate() {
             self.log_operator(rec, i, op)?;
         }
-        rec.log_static(
-            EntityPaths::CONTACTS,
-            &Arrows3D::update_fields().with_radii([ARROW_RADIUS_M]),
-        )?;
         self.log_floor_series(rec, displacement)?;
         rec.log_static(EntityPaths::LEGEND, &TextDocument::from_markdown(self.legend(options)))?;
         Ok(())
@@ -161,26 +157,39 @@ impl StaticScene {
                     .with_labels([format!("{name}'s goal")]),
             )?;
         }
-        let radii = ParticleKind::ALL.map(|k| {
-            let r = op.body.particle_radius_m(k) as f32;
-            [r, r, r]
-        });
+        // Legs and trunk as cylinders of their mass and length at the
+        // body's density (the legs as one capsule for both), and the head.
+        let radius = |mass_kg: f64, length_m: f64| (mass_kg / (BODY_DENSITY_KG_M3 * std::f64::consts::PI * length_m)).sqrt() as f32;
+        let b = &op.body;
         let body = EntityPaths::operator(name, "body");
         rec.log_static(
             body.clone(),
-            &Ellipsoids3D::update_fields()
-                .with_half_sizes(radii)
+            &Capsules3D::update_fields()
+                .with_radii([radius(b.leg_mass_kg, b.leg_length_m), radius(b.trunk_mass_kg, b.trunk_length_m)])
                 .with_fill_mode(FillMode::Solid),
         )?;
+        let head = b.head_radius_m as f32;
         rec.log_static(
             body.clone(),
-            &LineStrips3D::update_fields()
-                .with_radii([LINK_RADIUS_M])
+            &Ellipsoids3D::update_fields()
+                .with_half_sizes([[head; 3]])
+                .with_fill_mode(FillMode::Solid)
                 .with_labels([name.clone()]),
         )?;
         rec.log_static(
             body,
             &Points3D::update_fields().with_radii([COP_RADIUS_M]).with_colors([own]),
+        )?;
+        let radii = ParticleKind::ALL.map(|k| {
+            let r = b.particle_radius_m(k) as f32;
+            [r, r, r]
+        });
+        rec.log_static(
+            EntityPaths::contact_spheres(name),
+            &Ellipsoids3D::update_fields()
+                .with_half_sizes(radii)
+                .with_fill_mode(FillMode::Solid)
+                .with_colors([color(Palette::contact_spheres(index))]),
         )?;
         let body_axes = ["forward-backward", "left-right", "vertical"];
         for k in ParticleKind::ALL {
@@ -291,37 +300,52 @@ impl StaticScene {
     }
 
     fn legend(&self, options: &RecordingOptions) -> String {
-        let kn_per_m = 1.0 / (options.force_arrow_m_per_n * 1000.0);
         let frame = if options.absolute_view {
             "**Absolute view**: the room moves with the floor's displacement (baseline-corrected double \
              integration of the record); the grey outline is the floor at rest."
         } else {
             "Floor frame: the room stands still, the floor's motion is the acceleration series."
         };
+        let arrow = |n: f64| ContactEpisodes::arrow_length_m(n);
         format!(
             "# {name}\n\n\
              Axes: x east, y north, z up, metres (MODEL.md §1). {frame}\n\n\
-             **Bodies** (head, hip and foot spheres of their particle radii; legs and trunk as lines), \
-             coloured by state: standing green, walking blue, falling orange, down red.\n\n\
-             **Contact arrows** start at the contact point and show the force on the first particle: \
-             **1 m of arrow = {kn_per_m:.3} kN** ({mm_per_n} mm/N). Colours: body-body magenta, \
-             body-obstacle cyan, body-floor brown.\n\n\
+             **Bodies**: legs and trunk as capsules sized from their mass and length, and the head, in \
+             each operator's own colour: darker while standing, full while walking, paler while \
+             falling, dark once down. The head, hip and foot contact spheres are a translucent layer \
+             (`contact_spheres`, hide it with its eye icon).\n\n\
+             **Contacts**: every contact episode is its own entity under `world/room/contacts`, \
+             named `<operator>.<particle>--<other>`, with a labelled arrow on each body at the contact \
+             point along the force it feels, and its series: normal and tangential force (N), \
+             overlap (mm), closing speed (m/s), normal impulse (N·s). **Arrow length grows with the \
+             logarithm of the force**, {per_decade} m per factor of ten above {reference} N (100 N: \
+             {a100:.2} m, 1 kN: {a1k:.2} m, 10 kN: {a10k:.2} m, at most {max} m); the label gives the \
+             magnitude. Colours: body-body magenta, body-obstacle cyan, body-floor brown.\n\n\
              **Series** (timeline `sim_time`, s): contact forces in the body frame \
-             (forward-backward, left-right, vertical, N); the free-head acceleration, g; angles from the vertical, degrees; \
-             CoP from its reference in the body frame, m; floor acceleration and the walking \
-             threshold, gal; floor displacement, cm.\n\n\
+             (forward-backward, left-right, vertical, N); the free-head acceleration, g; angles from \
+             the vertical, degrees; CoP from its reference in the body frame, m; floor acceleration \
+             and the walking threshold, gal; floor displacement, cm. Force plots draw the minimum \
+             and maximum within each pixel, so peaks show at any zoom.\n\n\
              Frames at the output rate{every_step}; the angle, CoP and CoP-displacement series stay at \
              the output rate.\n\n\
              **Injury findings** (at the end of the run, each at its time): the `findings` log, and a \
              marker where a head or hip hit, coloured by the operator's severity: none grey-green, \
              minor amber, serious red.",
             name = self.name,
-            mm_per_n = options.force_arrow_m_per_n * 1000.0,
+            per_decade = ContactEpisodes::ARROW_M_PER_DECADE,
+            reference = ContactEpisodes::ARROW_REFERENCE_N,
+            a100 = arrow(100.0),
+            a1k = arrow(1000.0),
+            a10k = arrow(10_000.0),
+            max = ContactEpisodes::ARROW_MAX_M,
             every_step = if options.every_step_during_contact {
-                ", and every simulation step while any contact is active (for the bodies in contact, \
-                 the contact arrows and the contact forces)"
+                format!(
+                    ", and every simulation step of the bodies in an impact, from {:.0} ms before it \
+                     starts (a body resting on something stays at the output rate)",
+                    options.pre_roll_secs * 1e3
+                )
             } else {
-                " only"
+                " only".to_owned()
             },
         )
     }
