@@ -1,10 +1,11 @@
-//! The headless command line: `run`, `check`, `motion`, `schema` and `bench`.
+//! The headless command line: `run`, `view`, `check`, `motion`, `schema` and `bench`.
 
 mod bench;
 mod check_command;
 mod motion_command;
 mod run_command;
 mod schema_command;
+mod view_command;
 
 use std::path::PathBuf;
 
@@ -35,6 +36,8 @@ pub struct Cli {
 pub enum Command {
     /// Run a scenario headless and write summary.json and timeseries.csv.
     Run(run_command::RunArgs),
+    /// Open a run's recording in a new Rerun viewer, at a time or at the worst collision.
+    View(view_command::ViewArgs),
     /// Check scenario or layout files and report every problem with its field.
     Check {
         /// Scenario or layout files (RON, or JSON for .json).
@@ -72,6 +75,7 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
             screenshot: cli.screenshot,
         }),
         Some(Command::Run(args)) => run_command::run(&args),
+        Some(Command::View(args)) => view_command::run(&args),
         Some(Command::Check { files }) => check_command::run(&files),
         Some(Command::Motion(args)) => motion_command::run(&args),
         Some(Command::Schema { which }) => schema_command::run(which),

@@ -122,7 +122,7 @@ fn open_in_rerun(app: &mut EditorApp) {
         return;
     };
     match crate::recording::open_viewer(&path, None) {
-        Ok(()) => app.notice = Some(format!("Started a new Rerun viewer on {}", path.display())),
+        Ok(_) => app.notice = Some(format!("Started a new Rerun viewer on {}", path.display())),
         Err(e) => {
             app.error = Some(format!(
                 "{e:#}. {} Or use \"Save .rrd…\" and open the file later.",
