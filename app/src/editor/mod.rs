@@ -5,6 +5,7 @@
 //! - [`plan`]: the plan view, its tools and painting.
 //! - [`panels`]: everything around the plan view, as thin `*_ui` functions.
 //! - [`run`]: the run worker thread, its channels, and the frames kept for scrubbing.
+//! - [`results`]: the Results tab's contacts table and what a contact caused.
 //! - [`motion`]: the ground-motion preview.
 //! - [`files`]: opening and saving, the file dialog, settings.
 //! - [`app`]: [`EditorApp`], tying them together.
@@ -15,6 +16,7 @@ pub mod files;
 pub mod motion;
 pub mod panels;
 pub mod plan;
+pub mod results;
 pub mod run;
 
 pub use app::{EditorApp, EditorOptions, run_editor};
