@@ -32,9 +32,12 @@ impl EditorApp {
             .resizable(true)
             .default_size(190.0)
             .show(ui, |ui| panels::tools_panel_ui(ui, self));
+        // Wide enough by default for the contacts table's six columns; the
+        // minimum keeps the operator results and the inspector readable.
         Panel::right("side panel")
             .resizable(true)
-            .default_size(360.0)
+            .default_size(520.0)
+            .min_size(340.0)
             .show(ui, |ui| panels::side_panel_ui(ui, self));
         CentralPanel::no_frame().show(ui, |ui| plan_view_ui(ui, self));
 

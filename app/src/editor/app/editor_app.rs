@@ -8,6 +8,7 @@ use crate::editor::document::{ClipItem, Document, History, LiveCheck, Selection}
 use crate::editor::files::{DocumentFiles, EditorSettings, FileDialog};
 use crate::editor::motion::MotionPreview;
 use crate::editor::plan::{PlanCamera, PlanDrag, Tool};
+use crate::editor::results::ContactTable;
 use crate::editor::run::RunView;
 
 /// How the editor starts.
@@ -41,6 +42,8 @@ pub struct EditorApp {
     pub(crate) check: LiveCheck,
     pub(crate) motion: MotionPreview,
     pub(crate) run: RunView,
+    /// The Results tab's contacts table: sort, filters, selection.
+    pub(crate) contacts: ContactTable,
     /// Whether a completed run copies its files to `out_dir`.
     pub(crate) write_outputs: bool,
     /// The folder a completed run writes to.
@@ -94,6 +97,7 @@ impl EditorApp {
             check: LiveCheck::default(),
             motion: MotionPreview::default(),
             run: RunView::default(),
+            contacts: ContactTable::default(),
             write_outputs: true,
             out_dir: String::new(),
             tab: SideTab::Properties,
@@ -147,6 +151,11 @@ impl EditorApp {
     /// The current or last run.
     pub fn run_view(&self) -> &RunView {
         &self.run
+    }
+
+    /// The Results tab's contacts table.
+    pub fn contact_table(&self) -> &ContactTable {
+        &self.contacts
     }
 
     /// The live checks of the document.

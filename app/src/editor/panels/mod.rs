@@ -1,11 +1,14 @@
-//! The panels around the plan view: menus, tools and palette, properties, ground motion, run, results and injury findings, issues and the status bar.
+//! The panels around the plan view: menus, tools and palette, properties, ground motion, run, results (operators, contacts and their inspector, injury findings), issues and the status bar.
 
+mod contact_inspector;
+mod contacts_table;
 mod fields;
 mod findings_list;
 mod ground_motion_panel;
 mod issues_panel;
 mod menu_bar;
 mod operator_properties;
+mod operator_results;
 mod properties_panel;
 mod results_panel;
 mod run_panel;

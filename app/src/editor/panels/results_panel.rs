@@ -1,11 +1,15 @@
-use egui::{Grid, RichText, ScrollArea, Ui};
-use quakesway_sim::runner::{EventKind, OperatorSummary};
+use egui::{RichText, Ui};
 
+use super::contact_inspector::{InspectorAction, contact_inspector_ui};
+use super::contacts_table::contacts_table_ui;
 use super::findings_list::findings_list_ui;
+use super::operator_results::operator_results_ui;
 use crate::editor::EditorApp;
+use crate::recording::ViewFocus;
 
-/// Per-operator results, injury findings and the contacts of the last run;
-/// clicking a finding or a contact moves the time cursor to it.
+/// Per-operator results, the contacts of the last run with the selected
+/// one's details, and the injury findings; choosing a contact or a finding
+/// moves the time cursor to it.
 pub fn results_panel_ui(ui: &mut Ui, app: &mut EditorApp) {
     ui.heading("Results");
     let Some(result) = &app.run.result else {
@@ -20,88 +24,39 @@ pub fn results_panel_ui(ui: &mut Ui, app: &mut EditorApp) {
     if result.scenario.scenario != app.doc.scenario_for_run() {
         ui.colored_label(ui.visuals().warn_fg_color, "The scenario changed since this run.");
     }
-    ScrollArea::horizontal().id_salt("operator table").show(ui, |ui| {
-        Grid::new("operator results")
-            .striped(true)
-            .num_columns(6)
-            .show(ui, |ui| {
-                for h in [
-                    "Operator",
-                    "Walking from",
-                    "Fell",
-                    "Peak head / hip / foot",
-                    "Worst obstacle",
-                    "Goal",
-                ] {
-                    ui.label(RichText::new(h).strong());
-                }
-                ui.end_row();
-                for op in &summary.operators {
-                    operator_row(ui, op);
-                }
-            });
-    });
-    ui.separator();
-    let mut jump = findings_list_ui(ui, summary, app.run.cursor_secs);
+    operator_results_ui(ui, summary);
     ui.separator();
     ui.label(RichText::new("Contacts").strong());
-    ScrollArea::vertical()
-        .id_salt("contacts")
-        .max_height(260.0)
-        .show(ui, |ui| {
-            let mut any = false;
-            for event in &summary.events {
-                let (secs, text) = match &event.kind {
-                    EventKind::ContactEnded {
-                        peak_force_n,
-                        peak_secs,
-                        ..
-                    } => {
-                        let text = event.to_string();
-                        (
-                            *peak_secs,
-                            format!("{text}, peak at {peak_secs:.3} s ({peak_force_n:.0} N)"),
-                        )
-                    }
-                    EventKind::Fell { .. } | EventKind::Down { .. } => (event.secs, event.to_string()),
-                    _ => continue,
-                };
-                any = true;
-                if ui.selectable_label(false, text).clicked() {
-                    jump = Some(secs);
-                }
+    app.contacts.sync(result.scratch.path(), summary);
+    let mut jump = None;
+    if let Some(i) = contacts_table_ui(ui, &mut app.contacts) {
+        app.contacts.select(Some(i));
+        jump = app.contacts.selected().map(|e| e.focus_secs());
+    }
+    let mut open_in_rerun = None;
+    if let Some(episode) = app.contacts.selected() {
+        ui.separator();
+        match contact_inspector_ui(ui, episode, summary, result.has_rrd) {
+            Some(InspectorAction::ShowAt(secs)) => jump = Some(secs),
+            Some(InspectorAction::OpenInRerun) => {
+                open_in_rerun = Some(ViewFocus {
+                    secs: episode.focus_secs(),
+                    operator: Some(episode.operator.clone()),
+                });
             }
-            if !any {
-                ui.weak("No contacts.");
-            }
-        });
+            None => {}
+        }
+    }
+    ui.separator();
+    if let Some(secs) = findings_list_ui(ui, summary, app.run.cursor_secs) {
+        jump = Some(secs);
+    }
     if let Some(secs) = jump {
         app.run.cursor_secs = secs;
         app.run.show_run = true;
         app.run.playing = false;
     }
-}
-
-fn operator_row(ui: &mut Ui, op: &OperatorSummary) {
-    ui.label(&op.name);
-    ui.label(
-        op.walking_started_secs
-            .map_or("stood".to_owned(), |t| format!("{t:.2} s")),
-    );
-    ui.label(match (op.fell, op.fall_secs, op.fall_direction) {
-        (true, Some(t), Some(d)) => format!("{d:?} at {t:.2} s").to_lowercase(),
-        (true, _, _) => "yes".to_owned(),
-        _ => "no".to_owned(),
-    });
-    let p = &op.peak_contact_force_n;
-    ui.label(format!(
-        "{:.0} / {:.0} / {:.0} N",
-        p.head.magnitude, p.hip.magnitude, p.foot.magnitude
-    ));
-    ui.label(match &op.worst_obstacle {
-        Some(hit) => format!("{} ({}, {:.0} N)", hit.obstacle, hit.particle.name(), hit.peak_force_n),
-        None => "—".to_owned(),
-    });
-    ui.label(op.reached_goal_secs.map_or("—".to_owned(), |t| format!("{t:.2} s")));
-    ui.end_row();
+    if let Some(focus) = open_in_rerun {
+        super::run_panel::open_in_rerun_at(app, Some(&focus));
+    }
 }

@@ -118,10 +118,16 @@ pub fn progress_text(p: &RunProgress) -> String {
 
 /// Opens the last run's recording in a Rerun viewer, or says how to get one.
 fn open_in_rerun(app: &mut EditorApp) {
+    open_in_rerun_at(app, None);
+}
+
+/// Opens the last run's recording in a Rerun viewer at `focus` (a time and
+/// an operator), or says how to get one.
+pub(super) fn open_in_rerun_at(app: &mut EditorApp, focus: Option<&crate::recording::ViewFocus>) {
     let Some(path) = app.run.result.as_ref().and_then(|r| r.rrd_path()) else {
         return;
     };
-    match crate::recording::open_viewer(&path, None) {
+    match crate::recording::open_viewer(&path, focus) {
         Ok(()) => app.notice = Some(format!("Started a new Rerun viewer on {}", path.display())),
         Err(e) => {
             app.error = Some(format!(
