@@ -7,7 +7,7 @@ use std::time::{Duration, Instant};
 
 use egui::{Event, Key, Modifiers, PointerButton, Pos2, Vec2};
 use egui_kittest::Harness;
-use egui_kittest::kittest::Queryable as _;
+use egui_kittest::kittest::{NodeT as _, Queryable as _};
 use quakesway_app::editor::run::RunStatus;
 use quakesway_app::editor::{EditorApp, EditorOptions};
 use quakesway_sim::scenario::{DocumentFormat, FurnitureKind, LayoutSource, Scenario, parse_document, write_document};
@@ -721,4 +721,174 @@ fn unsaved_changes_are_asked_about_before_they_are_lost() {
     assert!(h.state().document().scenario.operators.is_empty());
     assert!(!h.state().is_dirty());
     assert!(h.state().history().undo_label().is_none());
+}
+
+// --- Results tab: contacts table and inspector ---
+
+/// An editor that ran `scenario` (a shipped one) to the end and shows the
+/// Results tab.
+fn results_of(scenario: &str) -> Harness<'static, EditorApp> {
+    let mut h = harness(Some(repo().join("scenarios").join(scenario)));
+    h.state_mut().set_output_folder(None);
+    h.run();
+    click_button(&mut h, "Runs");
+    click_button(&mut h, "▶ Run");
+    assert!(
+        wait_until(&mut h, Duration::from_secs(600), |app| !app
+            .run_view()
+            .status
+            .is_active()),
+        "the run did not end"
+    );
+    assert_eq!(h.state().run_view().status, RunStatus::Finished);
+    h.run();
+    click_button(&mut h, "Results");
+    h
+}
+
+/// The contacts table's rows, top to bottom, as their accessible labels:
+/// `Contact model-1.hip with model-2.hip, peak 1.60 kN, from 38.195 s`.
+fn contact_rows(h: &Harness<'_, EditorApp>) -> Vec<(String, egui::Rect)> {
+    let mut rows: Vec<(String, egui::Rect)> = h
+        .query_all_by_label_contains("Contact ")
+        .filter_map(|n| Some((n.accesskit_node().label()?, n.rect())))
+        .filter(|(label, _)| label.starts_with("Contact "))
+        .collect();
+    rows.sort_by(|a, b| a.1.min.y.total_cmp(&b.1.min.y));
+    rows
+}
+
+/// The ended contacts of a run straight from its events: operator.particle,
+/// started, peak force, peak time.
+fn ended_contacts(summary: &quakesway_sim::runner::Summary) -> Vec<(String, f64, f64, f64)> {
+    summary
+        .events
+        .iter()
+        .filter_map(|e| match &e.kind {
+            quakesway_sim::runner::EventKind::ContactEnded {
+                particle,
+                started_secs,
+                peak_force_n,
+                peak_secs,
+                ..
+            } => Some((
+                format!("{}.{}", e.operator, particle.name()),
+                *started_secs,
+                *peak_force_n,
+                *peak_secs,
+            )),
+            _ => None,
+        })
+        .collect()
+}
+
+#[test]
+fn the_worst_contact_of_a_run_is_the_first_row_of_the_contacts_table() {
+    let h = results_of("console-impact.ron");
+    let summary = h.state().run_view().result.as_ref().unwrap().summary.clone();
+    let ended = ended_contacts(&summary);
+    let worst = ended
+        .iter()
+        .max_by(|a, b| a.2.total_cmp(&b.2))
+        .expect("console-impact has contacts")
+        .clone();
+    let first_started = ended.iter().min_by(|a, b| a.1.total_cmp(&b.1)).unwrap();
+    assert!(
+        first_started.2 < worst.2,
+        "the earliest contact is not the worst, so start order would fail this test"
+    );
+    let rows = contact_rows(&h);
+    assert!(rows.len() >= ended.len(), "one row per contact: {rows:?}");
+    let (top, _) = &rows[0];
+    for part in [
+        format!("Contact {} with", worst.0),
+        format!("peak {:.2} kN", worst.2 / 1000.0),
+        format!("from {:.3} s", worst.1),
+    ] {
+        assert!(top.contains(&part), "the top row {top:?} is the worst contact: {part}");
+    }
+}
+
+#[test]
+fn filtering_the_contacts_by_an_operator_shows_only_theirs() {
+    let mut h = results_of("control-room-evacuation.ron");
+    let name = "electrical operator";
+    let summary = h.state().run_view().result.as_ref().unwrap().summary.clone();
+    let theirs = summary
+        .events
+        .iter()
+        .filter(|e| match &e.kind {
+            quakesway_sim::runner::EventKind::ContactStarted { other_operator, .. } => {
+                e.operator == name || other_operator.as_deref() == Some(name)
+            }
+            _ => false,
+        })
+        .count();
+    let all = contact_rows(&h).len();
+    assert!(theirs > 0 && theirs < all, "{theirs} of {all} contacts are {name}'s");
+
+    h.get_by_label("Party").click();
+    h.run();
+    h.get_by_role_and_label(egui::Role::Button, name).click();
+    h.run();
+    assert_eq!(h.state().contact_table().operator.as_deref(), Some(name));
+    let rows = contact_rows(&h);
+    assert_eq!(rows.len(), theirs, "only {name}'s contacts: {rows:?}");
+    for (label, _) in &rows {
+        assert!(label.contains(name), "{label:?} is not {name}'s");
+    }
+    assert!(h.query_by_label(&format!("{theirs} of {all} contacts")).is_some());
+}
+
+#[test]
+fn selecting_a_contact_shows_the_inspector_and_moves_the_cursor_to_its_peak() {
+    let mut h = results_of("console-impact.ron");
+    let summary = h.state().run_view().result.as_ref().unwrap().summary.clone();
+    let worst = ended_contacts(&summary)
+        .into_iter()
+        .max_by(|a, b| a.2.total_cmp(&b.2))
+        .unwrap();
+    assert!(
+        h.query_by_label("Open in Rerun at this contact").is_none(),
+        "no inspector before a choice"
+    );
+    assert!(
+        h.state().run_view().cursor_secs > worst.3 + 1.0,
+        "the cursor starts at the end"
+    );
+
+    let (top, _) = contact_rows(&h).remove(0);
+    h.get_by_label(&top).click();
+    h.run();
+    let view = h.state().run_view();
+    // The time slider keeps to the stored frames (100 Hz): the nearest one.
+    assert!(
+        (view.cursor_secs - worst.3).abs() <= 0.005 + 1e-9,
+        "the cursor moved to the peak at {} s: {} s",
+        worst.3,
+        view.cursor_secs
+    );
+    assert!(view.show_run && !view.playing);
+    assert!(h.query_by_label("Contact").is_some(), "the inspector is shown");
+    assert!(
+        h.query_by_label_contains(&format!("at {:.3} s", worst.3)).is_some(),
+        "it gives the peak time"
+    );
+    // The worst contact is the head on the floor; the run judged that blow
+    // at its peak.
+    assert!(worst.0.ends_with(".head"), "{worst:?}");
+    let head = summary.operators[0]
+        .injury
+        .head_impacts
+        .iter()
+        .find(|f| f.hit == quakesway_sim::injury::Hit::Floor && f.secs == worst.3)
+        .expect("a head finding for the worst contact");
+    assert!(
+        h.query_by_label_contains(&format!("head: HIC15 {:.0}", head.hic15))
+            .is_some(),
+        "the inspector names the injury the contact caused"
+    );
+    assert!(h.state().run_view().result.as_ref().unwrap().has_rrd);
+    let rerun = h.get_by_label("Open in Rerun at this contact");
+    assert!(!rerun.accesskit_node().is_disabled(), "the run has a recording");
 }
