@@ -57,6 +57,9 @@ fn operator_details_ui(ui: &mut Ui, op: &OperatorSummary) {
                 }),
             );
             row(ui, "Fell", fell_text(op));
+            if let Some(t) = op.down_secs {
+                row(ui, "Down", format!("at rest on the floor from {t:.2} s"));
+            }
             if let Some(floor) = floor_impact_text(op) {
                 row(ui, "Floor impact", floor);
             }
