@@ -118,11 +118,22 @@ pub fn progress_text(p: &RunProgress) -> String {
 
 /// Opens the last run's recording in a Rerun viewer, or says how to get one.
 fn open_in_rerun(app: &mut EditorApp) {
+    open_in_rerun_at(app, None);
+}
+
+/// Opens the last run's recording in a Rerun viewer at `focus` (a time and
+/// an operator), or says how to get one.
+pub(super) fn open_in_rerun_at(app: &mut EditorApp, focus: Option<&crate::recording::ViewFocus>) {
     let Some(path) = app.run.result.as_ref().and_then(|r| r.rrd_path()) else {
         return;
     };
-    match crate::recording::open_viewer(&path, None) {
-        Ok(_) => app.notice = Some(format!("Started a new Rerun viewer on {}", path.display())),
+    match crate::recording::open_viewer(&path, focus) {
+        Ok(shown) => {
+            app.notice = Some(match focus {
+                Some(f) => format!("Started a new Rerun viewer at {:.3} s, on a copy cut around it: {}", f.secs, shown.display()),
+                None => format!("Started a new Rerun viewer on {}", shown.display()),
+            })
+        }
         Err(e) => {
             app.error = Some(format!(
                 "{e:#}. {} Or use \"Save .rrd…\" and open the file later.",
