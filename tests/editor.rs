@@ -722,3 +722,26 @@ fn unsaved_changes_are_asked_about_before_they_are_lost() {
     assert!(!h.state().is_dirty());
     assert!(h.state().history().undo_label().is_none());
 }
+
+// --- Plan, plot, slider, history and preview ---
+
+#[test]
+fn the_ground_motion_key_is_below_the_plot_where_it_covers_nothing() {
+    let mut h = harness(Some(repo().join("scenarios/control-room-evacuation.ron")));
+    click_button(&mut h, "Ground motion");
+    // The tab shows the record once it has loaded in the background.
+    let start = Instant::now();
+    while h.query_by_label("Ground-motion plot").is_none() && start.elapsed() < Duration::from_secs(60) {
+        std::thread::sleep(Duration::from_millis(20));
+        h.step();
+    }
+    h.run();
+    let plot = h.get_by_label("Ground-motion plot").rect();
+    for key in ["━ composite", "━ walking threshold 60 gal", "━ walking trigger"] {
+        let entry = h.get_by_label_contains(key).rect();
+        assert!(
+            entry.top() >= plot.bottom(),
+            "{key} at {entry:?} is not below the plot at {plot:?}"
+        );
+    }
+}

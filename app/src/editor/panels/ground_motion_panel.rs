@@ -1,11 +1,13 @@
-use egui::{Color32, ComboBox, Grid, RichText, Ui};
-use egui_plot::{HLine, Legend, Line, Plot, PlotPoints, VLine};
+use egui::{Color32, ComboBox, Grid, Rangef, RichText, Ui};
+use egui_plot::{HLine, Line, Plot, PlotPoints, VLine};
 use quakesway_sim::ground_motion::{DEFAULT_SEED, JmaClass, SyntheticPreset};
 use quakesway_sim::scenario::{GroundMotionSource, Scaling};
 
 use super::fields::number_row;
+use super::plot_ticks::PlotTicks;
 use crate::editor::EditorApp;
 use crate::editor::files::DialogPurpose;
+use crate::editor::motion::MotionStats;
 
 /// The ground motion: source (record files, a synthetic preset and seed, or
 /// a still floor), scaling, axis rotation and window; a plot of the three
@@ -204,39 +206,78 @@ fn stats_ui(ui: &mut Ui, app: &EditorApp) {
                 ui.label(format!("{:.2} s", stats.duration_secs));
                 ui.end_row();
             });
-            let colors = [
-                Color32::from_rgb(90, 170, 255),
-                Color32::from_rgb(255, 140, 90),
-                Color32::from_rgb(160, 200, 90),
-                Color32::from_rgb(235, 235, 235),
-            ];
-            let names = ["x (east)", "y (north)", "z (up)", "composite"];
-            let threshold = stats.threshold_gal;
-            let trigger = stats.trigger_secs;
             let cursor = app.run.frame_to_show().map(|f| f.time_secs);
-            Plot::new("ground motion plot")
-                .height(260.0)
-                .legend(Legend::default().position(egui_plot::Corner::LeftTop))
-                .x_axis_label("t (s)")
-                .y_axis_label("a (gal)")
-                .allow_scroll(false)
-                .show(ui, |plot| {
-                    for k in 0..4 {
-                        let points = PlotPoints::from(stats.plot[k].clone());
-                        plot.line(
-                            Line::new(names[k], points)
-                                .color(colors[k])
-                                .width(if k == 3 { 1.5 } else { 1.0 }),
-                        );
-                    }
-                    plot.hline(HLine::new("walking threshold", threshold).color(Color32::from_rgb(255, 80, 80)));
-                    if let Some(t) = trigger {
-                        plot.vline(VLine::new("trigger", t).color(Color32::from_rgb(255, 200, 60)));
-                    }
-                    if let Some(t) = cursor {
-                        plot.vline(VLine::new("time cursor", t).color(Color32::WHITE));
-                    }
-                });
+            motion_plot_ui(ui, stats, cursor);
         }
     }
+}
+
+/// The colours and names of the plotted components, in `MotionStats::plot` order.
+const SERIES: [(Color32, &str); 4] = [
+    (Color32::from_rgb(90, 170, 255), "x (east)"),
+    (Color32::from_rgb(255, 140, 90), "y (north)"),
+    (Color32::from_rgb(160, 200, 90), "z (up)"),
+    (Color32::from_rgb(235, 235, 235), "composite"),
+];
+const THRESHOLD_COLOUR: Color32 = Color32::from_rgb(255, 80, 80);
+const TRIGGER_COLOUR: Color32 = Color32::from_rgb(255, 200, 60);
+
+/// The three components and the composite against time, with the walking
+/// threshold, the trigger and the run's time cursor. The key is a line of
+/// its own under the plot: inside, it covered the trigger, which comes
+/// early in most records.
+fn motion_plot_ui(ui: &mut Ui, stats: &MotionStats, cursor_secs: Option<f64>) {
+    let time_ticks = PlotTicks { min_label_points: 64.0 };
+    let accel_ticks = PlotTicks { min_label_points: 30.0 };
+    let threshold = stats.threshold_gal;
+    let trigger = stats.trigger_secs;
+    let response = Plot::new("ground motion plot")
+        .height(240.0)
+        .grid_spacing(Rangef::new(PlotTicks::GRID_MIN_POINTS, 300.0))
+        .x_grid_spacer(move |input| time_ticks.marks(input))
+        .y_grid_spacer(move |input| accel_ticks.marks(input))
+        .x_axis_formatter(|mark, _| PlotTicks::format(mark))
+        .y_axis_formatter(|mark, _| PlotTicks::format(mark))
+        .x_axis_label("time (s)")
+        .y_axis_label("acceleration (gal)")
+        .y_axis_min_width(36.0)
+        .allow_scroll(false)
+        .show(ui, |plot| {
+            for (k, (colour, name)) in SERIES.iter().enumerate() {
+                let points = PlotPoints::from(stats.plot[k].clone());
+                plot.line(
+                    Line::new(*name, points)
+                        .color(*colour)
+                        .width(if k == 3 { 1.5 } else { 1.0 }),
+                );
+            }
+            plot.hline(HLine::new("walking threshold", threshold).color(THRESHOLD_COLOUR));
+            if let Some(t) = trigger {
+                plot.vline(VLine::new("walking trigger", t).color(TRIGGER_COLOUR));
+            }
+            if let Some(t) = cursor_secs {
+                plot.vline(VLine::new("time cursor", t).color(Color32::WHITE));
+            }
+        })
+        .response;
+    response.widget_info(|| egui::WidgetInfo::labeled(egui::Role::Canvas, true, "Ground-motion plot"));
+    ui.horizontal_wrapped(|ui| {
+        ui.spacing_mut().item_spacing.x = 10.0;
+        for (colour, name) in SERIES {
+            key_ui(ui, colour, name);
+        }
+        key_ui(ui, THRESHOLD_COLOUR, &format!("walking threshold {threshold} gal"));
+        if let Some(t) = trigger {
+            key_ui(ui, TRIGGER_COLOUR, &format!("walking trigger {t:.2} s"));
+        }
+        if let Some(t) = cursor_secs {
+            key_ui(ui, Color32::WHITE, &format!("time cursor {t:.2} s"));
+        }
+    });
+}
+
+/// One entry of the plot's key: a short line in the series' colour, and its name.
+/// An entry is never broken over two lines: the row wraps between entries.
+fn key_ui(ui: &mut Ui, colour: Color32, name: &str) {
+    ui.add(egui::Label::new(RichText::new(format!("━ {name}")).color(colour)).wrap_mode(egui::TextWrapMode::Extend));
 }

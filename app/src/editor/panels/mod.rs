@@ -6,6 +6,7 @@ mod ground_motion_panel;
 mod issues_panel;
 mod menu_bar;
 mod operator_properties;
+mod plot_ticks;
 mod properties_panel;
 mod results_panel;
 mod run_panel;
