@@ -726,6 +726,27 @@ fn unsaved_changes_are_asked_about_before_they_are_lost() {
 // --- Plan, plot, slider, history and preview ---
 
 #[test]
+fn the_time_slider_takes_the_width_of_the_status_bar() {
+    let dir = tempfile::tempdir().unwrap();
+    let scenario = still_scenario(dir.path(), 0.3);
+    let mut h = harness(Some(scenario));
+    h.state_mut().set_output_folder(None);
+    click_button(&mut h, "Runs");
+    click_button(&mut h, "▶ Run");
+    assert!(
+        wait_until(&mut h, Duration::from_secs(120), |app| app.run_view().result.is_some()),
+        "the run did not end: {:?}",
+        h.state().run_view().status
+    );
+    h.run();
+    let slider = h.get_by_role_and_label(egui::accesskit::Role::Slider, "Time");
+    let width = slider.rect().width();
+    // The window is 1500 points wide; the controls after the slider need
+    // about 600 of them.
+    assert!(width > 700.0, "the time slider is only {width} points wide");
+}
+
+#[test]
 fn the_ground_motion_key_is_below_the_plot_where_it_covers_nothing() {
     let mut h = harness(Some(repo().join("scenarios/control-room-evacuation.ron")));
     click_button(&mut h, "Ground motion");

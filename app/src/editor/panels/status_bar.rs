@@ -1,4 +1,4 @@
-use egui::{ProgressBar, Slider, Ui};
+use egui::{Color32, Label, ProgressBar, RichText, Slider, Ui};
 
 use super::run_panel::progress_text;
 use crate::editor::EditorApp;
@@ -6,6 +6,8 @@ use crate::editor::run::{Command, RunStatus};
 
 /// The tool's hint, the run's progress and controls, and the time slider.
 pub fn status_bar_ui(ui: &mut Ui, app: &mut EditorApp) {
+    let issues = &app.check.issues;
+    let issues_text = format!("{} errors, {} warnings", issues.errors.len(), issues.warnings.len());
     ui.horizontal(|ui| {
         let status = app.run.status.clone();
         if status.is_active() {
@@ -31,6 +33,8 @@ pub fn status_bar_ui(ui: &mut Ui, app: &mut EditorApp) {
             let end = result.frames.end_secs();
             let step = frames.get(1).map_or(0.01, |f| f.time_secs - frames[0].time_secs);
             let l = ui.label("Time");
+            let reserved = trailing_points(ui, &issues_text);
+            ui.spacing_mut().slider_width = time_slider_width(ui.available_width(), reserved);
             ui.add(
                 Slider::new(&mut app.run.cursor_secs, 0.0..=end)
                     .step_by(step)
@@ -60,13 +64,52 @@ pub fn status_bar_ui(ui: &mut Ui, app: &mut EditorApp) {
             ui.checkbox(&mut app.run.show_run, "show run");
         }
         ui.separator();
-        let issues = &app.check.issues;
-        ui.label(format!(
-            "{} errors, {} warnings",
-            issues.errors.len(),
-            issues.warnings.len()
-        ));
+        ui.label(issues_text);
         ui.separator();
-        ui.weak(app.tool.hint());
+        // The hint gives way to the slider: cut short, in full on hover.
+        ui.add(Label::new(RichText::new(app.tool.hint()).weak()).truncate());
     });
+}
+
+/// The time slider's rail never gets narrower than this, points: a 120 s
+/// run is still scrubbed in steps of well under a second.
+pub const MIN_TIME_SLIDER_POINTS: f32 = 200.0;
+
+/// The rail width of the time slider: whatever of `available_points` the
+/// controls after it (`reserved_points`) leave, but not below
+/// [`MIN_TIME_SLIDER_POINTS`].
+pub fn time_slider_width(available_points: f32, reserved_points: f32) -> f32 {
+    (available_points - reserved_points).max(MIN_TIME_SLIDER_POINTS)
+}
+
+/// Room for what follows the slider's rail on the status bar, points: its
+/// value box, the frame and play buttons, the "show run" box, the issue
+/// count and a short start of the tool hint.
+fn trailing_points(ui: &Ui, issues_text: &str) -> f32 {
+    let font = egui::TextStyle::Body.resolve(ui.style());
+    let text = |t: &str| {
+        ui.painter()
+            .layout_no_wrap(t.to_owned(), font.clone(), Color32::WHITE)
+            .size()
+            .x
+    };
+    let spacing = ui.spacing();
+    let button = |t: &str| text(t) + 2.0 * spacing.button_padding.x;
+    let value_box = text("120.00 s") + 2.0 * spacing.button_padding.x;
+    let controls = button("◀") + button("Stop") + button("▶");
+    let checkbox = spacing.icon_width + spacing.icon_spacing + text("show run");
+    let separators = 2.0 * (spacing.item_spacing.x + 6.0);
+    let hint = 160.0;
+    value_box + controls + checkbox + text(issues_text) + separators + hint + 9.0 * spacing.item_spacing.x
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{MIN_TIME_SLIDER_POINTS, time_slider_width};
+
+    #[test]
+    fn the_slider_takes_what_the_controls_leave_but_not_less_than_the_minimum() {
+        assert_eq!(time_slider_width(1500.0, 600.0), 900.0);
+        assert_eq!(time_slider_width(500.0, 600.0), MIN_TIME_SLIDER_POINTS);
+    }
 }
