@@ -725,6 +725,63 @@ fn unsaved_changes_are_asked_about_before_they_are_lost() {
 
 // --- Plan, plot, slider, history and preview ---
 
+/// Which of the history list's `entries` is shown as the current one.
+fn current_history_entry(h: &Harness<'_, EditorApp>, entries: &[&'static str]) -> Vec<&'static str> {
+    use egui_kittest::kittest::NodeT as _;
+    entries
+        .iter()
+        .copied()
+        .filter(|e| h.get_by_label(e).accesskit_node().toggled() == Some(egui::accesskit::Toggled::True))
+        .collect()
+}
+
+#[test]
+fn clicking_a_history_entry_brings_the_document_to_the_state_after_it() {
+    let mut h = harness(None);
+    let opened = h.state().document().clone();
+    click_button(&mut h, "Console");
+    let p = floor(&h, 5.0, 5.0);
+    click_at(&mut h, p);
+    let after_console = h.state().document().clone();
+    click_button(&mut h, "Operator");
+    let p = floor(&h, 5.0, 3.0);
+    click_at(&mut h, p);
+    let after_operator = h.state().document().clone();
+    let (a, b) = (floor(&h, 5.0, 5.0), floor(&h, 6.5, 5.5));
+    drag(&mut h, a, b);
+    let after_move = h.state().document().clone();
+    let entries = ["As opened", "Place console", "Place operator", "Move console-1"];
+    assert_eq!(current_history_entry(&h, &entries), ["Move console-1"]);
+
+    // Two entries back: the console where it was placed, no operator yet.
+    h.get_by_label("Place console").click();
+    h.run();
+    let doc = h.state().document();
+    assert_eq!(doc.layout.furniture, after_console.layout.furniture);
+    assert_eq!(doc.scenario.operators, after_console.scenario.operators);
+    assert!(doc.scenario.operators.is_empty());
+    assert_eq!(doc.layout.furniture[0].centre_m, [5.0, 5.0]);
+    assert_eq!(*doc, after_console);
+    assert_eq!(current_history_entry(&h, &entries), ["Place console"]);
+    assert_eq!(h.state().history().redo_label(), Some("Place operator"));
+
+    // Forward past both undone entries, back to the start, and to the middle.
+    h.get_by_label("Move console-1").click();
+    h.run();
+    assert_eq!(*h.state().document(), after_move);
+    assert_eq!(current_history_entry(&h, &entries), ["Move console-1"]);
+    h.get_by_label("As opened").click();
+    h.run();
+    assert_eq!(*h.state().document(), opened);
+    assert_eq!(current_history_entry(&h, &entries), ["As opened"]);
+    h.get_by_label("Place operator").click();
+    h.run();
+    assert_eq!(*h.state().document(), after_operator);
+    assert_eq!(current_history_entry(&h, &entries), ["Place operator"]);
+    // The entries themselves are all kept.
+    assert_eq!(h.state().history().len(), 3);
+}
+
 #[test]
 fn the_time_slider_takes_the_width_of_the_status_bar() {
     let dir = tempfile::tempdir().unwrap();

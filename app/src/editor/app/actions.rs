@@ -39,6 +39,20 @@ impl EditorApp {
         }
     }
 
+    /// Brings the document to the state after the first `position` edits of
+    /// the history (0: as opened), undoing or redoing every edit between.
+    pub(crate) fn go_to_history(&mut self, position: usize) {
+        let from = self.history.position();
+        if let Some(r) = self.history.go_to(position, &self.doc, &self.selection) {
+            self.doc = r.document;
+            self.selection = r.selection;
+            let steps = from.abs_diff(position);
+            let what = if position < from { "Undid" } else { "Redid" };
+            let edits = if steps == 1 { "edit" } else { "edits" };
+            self.notice = Some(format!("{what} {steps} {edits}"));
+        }
+    }
+
     /// Deletes the selection.
     pub(crate) fn delete_selection(&mut self) {
         let items: Vec<_> = self.selection.items().collect();

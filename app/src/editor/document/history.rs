@@ -103,6 +103,45 @@ impl History {
         Some(restored)
     }
 
+    /// How many edits are applied to the document shown: 0 is the document
+    /// as opened, [`Self::len`] is after the last edit.
+    pub fn position(&self) -> usize {
+        self.undo.len()
+    }
+
+    /// How many edits can be stepped through, undone and redoable.
+    pub fn len(&self) -> usize {
+        self.undo.len() + self.redo.len()
+    }
+
+    /// Whether there is no edit to step through.
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+
+    /// Undoes or redoes as many edits as it takes to bring `current` to the
+    /// state after the first `position` edits (0: as opened); `None` if it
+    /// is there already or `position` is beyond the last edit.
+    pub fn go_to(&mut self, position: usize, current: &Document, selection: &Selection) -> Option<Restored> {
+        if position == self.position() || position > self.len() {
+            return None;
+        }
+        let mut document = current.clone();
+        let mut selection = selection.clone();
+        let mut last = None;
+        while self.position() != position {
+            let step = if position < self.position() {
+                self.undo(&document, &selection)
+            } else {
+                self.redo(&document, &selection)
+            }?;
+            document = step.document.clone();
+            selection = step.selection.clone();
+            last = Some(step);
+        }
+        last
+    }
+
     /// The label the next undo would undo.
     pub fn undo_label(&self) -> Option<&str> {
         self.undo.last().map(|e| e.label.as_str())
@@ -162,6 +201,27 @@ mod tests {
         let r = h.redo(&doc("b"), &sel).unwrap();
         assert_eq!((r.label.as_str(), r.document.scenario.name.as_str()), ("second", "c"));
         assert_eq!(h.undo_labels().collect::<Vec<_>>(), ["first", "second"]);
+    }
+
+    #[test]
+    fn going_to_an_entry_undoes_or_redoes_every_step_between() {
+        let mut h = History::default();
+        let sel = Selection::default();
+        // Edits turn document a into b, b into c, c into d.
+        h.record("to b", doc("a"), sel.clone());
+        h.record("to c", doc("b"), sel.clone());
+        h.record("to d", doc("c"), sel.clone());
+        assert_eq!((h.position(), h.len()), (3, 3));
+        let r = h.go_to(1, &doc("d"), &sel).unwrap();
+        assert_eq!((r.document.scenario.name.as_str(), h.position()), ("b", 1));
+        assert_eq!(h.redo_labels().collect::<Vec<_>>(), ["to c", "to d"]);
+        let r = h.go_to(0, &r.document, &sel).unwrap();
+        assert_eq!((r.document.scenario.name.as_str(), h.position()), ("a", 0));
+        let r = h.go_to(3, &r.document, &sel).unwrap();
+        assert_eq!((r.document.scenario.name.as_str(), h.position()), ("d", 3));
+        assert!(h.go_to(3, &r.document, &sel).is_none(), "already there");
+        assert!(h.go_to(4, &r.document, &sel).is_none(), "no such entry");
+        assert_eq!(h.undo_labels().collect::<Vec<_>>(), ["to b", "to c", "to d"]);
     }
 
     #[test]

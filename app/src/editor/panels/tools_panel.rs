@@ -76,32 +76,53 @@ pub fn tools_panel_ui(ui: &mut Ui, app: &mut EditorApp) {
             app.redo();
         }
     });
-    let mut steps_back = None;
-    let mut steps_forward = None;
+    history_list_ui(ui, app);
+}
+
+/// The history as a list, oldest first, under an entry for the document as
+/// opened: a click brings the document to the state after that entry, and
+/// the entry shown now is highlighted. Redoable entries are in italics.
+fn history_list_ui(ui: &mut Ui, app: &mut EditorApp) {
+    let current = app.history.position();
+    let labels: Vec<String> = std::iter::once(HISTORY_START.to_owned())
+        .chain(app.history.undo_labels().map(str::to_owned))
+        .chain(app.history.redo_labels().map(str::to_owned))
+        .collect();
+    let mut go_to = None;
     ScrollArea::vertical().id_salt("history").show(ui, |ui| {
-        let undo: Vec<String> = app.history.undo_labels().map(str::to_owned).collect();
-        let n = undo.len();
-        for (k, label) in undo.iter().enumerate() {
-            if ui.selectable_label(k + 1 == n, label).clicked() {
-                steps_back = Some(n - k - 1);
-            }
-        }
-        for (k, label) in app.history.redo_labels().enumerate() {
+        for (position, label) in labels.iter().enumerate() {
+            let text = if position == current {
+                RichText::new(label).strong()
+            } else if position > current {
+                RichText::new(label).weak().italics()
+            } else {
+                RichText::new(label)
+            };
+            let hover = if position == current {
+                "The document as it is now"
+            } else {
+                "Click to bring the document back to this state"
+            };
             if ui
-                .selectable_label(false, RichText::new(label).weak().italics())
+                .selectable_label(position == current, text)
+                .on_hover_text(hover)
                 .clicked()
             {
-                steps_forward = Some(k + 1);
+                go_to = Some(position);
             }
         }
-        if n == 0 && app.history.redo_label().is_none() {
+        if labels.len() == 1 {
             ui.weak("No edits yet.");
         }
     });
-    for _ in 0..steps_back.unwrap_or(0) {
-        app.undo();
-    }
-    for _ in 0..steps_forward.unwrap_or(0) {
-        app.redo();
+    if let Some(position) = go_to {
+        app.go_to_history(position);
+        // This list, the buttons above it and the live check were drawn
+        // from the document before the jump: without another frame they
+        // would show it until the pointer next moves, as if the click did nothing.
+        ui.ctx().request_repaint();
     }
 }
+
+/// The history's first entry: the document before any edit.
+const HISTORY_START: &str = "As opened";
