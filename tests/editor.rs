@@ -783,6 +783,59 @@ fn clicking_a_history_entry_brings_the_document_to_the_state_after_it() {
 }
 
 #[test]
+fn plan_labels_never_overlap_and_small_furniture_goes_unnamed_when_zoomed_out() {
+    let mut h = harness(Some(repo().join("scenarios/control-room-evacuation.ron")));
+    let overlaps = |labels: &[(String, egui::Rect)]| -> Vec<(String, String)> {
+        let mut out = Vec::new();
+        for (k, (a, ra)) in labels.iter().enumerate() {
+            for (b, rb) in &labels[k + 1..] {
+                if ra.intersects(*rb) {
+                    out.push((a.clone(), b.clone()));
+                }
+            }
+        }
+        out
+    };
+    let fitted = h.state().plan_labels().to_vec();
+    let names: Vec<&str> = fitted.iter().map(|(n, _)| n.as_str()).collect();
+    for name in [
+        "reactor operator",
+        "console-3",
+        "cabinet-w1",
+        "large display panel",
+        "main door",
+    ] {
+        assert!(names.contains(&name), "{name} shown at the fitted zoom: {names:?}");
+    }
+    assert_eq!(overlaps(&fitted), []);
+
+    // Select a cabinet, then zoom far out about the middle of the room.
+    let p = floor(&h, 0.67, 6.0);
+    click_at(&mut h, p);
+    assert_eq!(h.state().selection().items().count(), 1);
+    let centre = floor(&h, 10.0, 8.0);
+    h.event(Event::PointerMoved(centre));
+    h.event(Event::Zoom(0.25));
+    h.run();
+    let zoomed = h.state().plan_labels().to_vec();
+    let names: Vec<&str> = zoomed.iter().map(|(n, _)| n.as_str()).collect();
+    assert_eq!(overlaps(&zoomed), [], "{zoomed:?}");
+    assert!(
+        names.contains(&"cabinet-w1"),
+        "the selected cabinet keeps its name: {names:?}"
+    );
+    assert!(
+        !names.contains(&"cabinet-w2"),
+        "other cabinets are too small to name: {names:?}"
+    );
+    assert!(zoomed.len() < fitted.len());
+    assert!(
+        names.iter().any(|n| n.ends_with("operator")),
+        "operators keep names first: {names:?}"
+    );
+}
+
+#[test]
 fn the_time_slider_takes_the_width_of_the_status_bar() {
     let dir = tempfile::tempdir().unwrap();
     let scenario = still_scenario(dir.path(), 0.3);

@@ -70,6 +70,8 @@ pub struct EditorApp {
     pub(crate) quit_confirmed: bool,
     /// The floor point under the pointer in the last frame.
     pub(crate) pointer_m: Option<DVec2>,
+    /// The plan's labels shown in the last frame, with their screen rectangles.
+    pub(crate) plan_labels: Vec<(String, egui::Rect)>,
 }
 
 impl EditorApp {
@@ -113,6 +115,7 @@ impl EditorApp {
             title: String::new(),
             quit_confirmed: false,
             pointer_m: None,
+            plan_labels: Vec::new(),
         };
         app.out_dir = app.default_out_dir();
         if app.autosave.is_some() {
@@ -177,6 +180,12 @@ impl EditorApp {
     /// The screen position of a floor point in the plan view (as of the last frame).
     pub fn floor_to_screen(&self, p_m: [f64; 2]) -> Pos2 {
         self.camera.to_screen(DVec2::from(p_m))
+    }
+
+    /// The names shown on the plan in the last frame, with their screen
+    /// rectangles (the ones left out so as not to overlap are not listed).
+    pub fn plan_labels(&self) -> &[(String, egui::Rect)] {
+        &self.plan_labels
     }
 
     /// Where a completed run copies its files; `None` writes nothing.

@@ -1,6 +1,7 @@
 //! The plan view: camera, tools, hit testing, drags and the painting of the room, operators, runs and issues.
 
 mod hit_test;
+mod label_placer;
 mod paint_grid;
 mod paint_layout;
 mod paint_marks;
@@ -8,11 +9,13 @@ mod paint_operators;
 mod paint_text;
 mod plan_camera;
 mod plan_drag;
+mod plan_labels;
 mod plan_style;
 mod plan_view;
 mod tool;
 
 pub use hit_test::{Handle, Hit, closest_on_segment, distance_to_segment, handles, hit_test, items_in_box};
+pub use label_placer::LabelPlacer;
 pub use plan_camera::PlanCamera;
 pub use plan_drag::{DragKind, PlanDrag};
 pub use plan_style::PlanStyle;

@@ -3,13 +3,21 @@ use egui::{Color32, Painter, Shape, Stroke};
 use glam::DVec2;
 use quakesway_sim::obstacle::{ObstacleBox, ObstacleKind};
 
-use super::paint_text::{paint_label, screen_angle};
+use super::paint_text::screen_angle;
+use super::plan_labels::{LabelRank, PlanLabels};
 use super::{PlanCamera, PlanStyle};
 use crate::editor::document::{Document, ItemId, LiveCheck, Selection};
 
 /// Walls (as the simulation cuts them at doors), furniture and doors, to
-/// scale, with their names.
-pub fn paint_layout(painter: &Painter, camera: &PlanCamera, doc: &Document, check: &LiveCheck, selection: &Selection) {
+/// scale; their names go to `labels`.
+pub fn paint_layout(
+    painter: &Painter,
+    camera: &PlanCamera,
+    doc: &Document,
+    check: &LiveCheck,
+    selection: &Selection,
+    labels: &mut PlanLabels,
+) {
     let font = (0.28 * camera.points_per_m).clamp(9.0, 14.0) as f32;
     for b in &check.boxes {
         let item = match b.kind {
@@ -29,7 +37,7 @@ pub fn paint_layout(painter: &Painter, camera: &PlanCamera, doc: &Document, chec
         let points: Vec<_> = b.footprint_m().iter().map(|p| camera.to_screen(*p)).collect();
         painter.add(Shape::convex_polygon(points, fill, Stroke::new(width, outline)));
         if let ObstacleKind::Furniture(_) = b.kind {
-            paint_box_label(painter, camera, b, font);
+            box_label(labels, camera, b, font, selection.contains(item));
         }
     }
     for (i, w) in doc.layout.walls.iter().enumerate() {
@@ -47,33 +55,37 @@ pub fn paint_layout(painter: &Painter, camera: &PlanCamera, doc: &Document, chec
             n = -n;
         }
         let at = mid + n * (0.5 * w.thickness_m + 11.0 / camera.points_per_m);
-        let color = if selection.contains(ItemId::Wall(i)) {
-            PlanStyle::SELECTED
+        let (rank, color) = if selection.contains(ItemId::Wall(i)) {
+            (LabelRank::Selected, PlanStyle::SELECTED)
         } else {
-            PlanStyle::TEXT_WEAK
+            (LabelRank::Wall, PlanStyle::TEXT_WEAK)
         };
-        paint_label(
-            painter,
+        labels.along(
+            rank,
+            &doc.layout.wall_name(i),
             camera.to_screen(at),
             screen_angle(u.to_angle()),
-            &doc.layout.wall_name(i),
             font - 1.0,
             camera.length(a.distance(b)),
             color,
         );
     }
     for (i, d) in doc.layout.doors.iter().enumerate() {
-        paint_door(
-            painter,
-            camera,
-            doc,
-            i,
-            d,
-            font,
-            outline_colour(ItemId::Door(i), check, selection, PlanStyle::DOOR),
-        );
+        let rank = if selection.contains(ItemId::Door(i)) {
+            LabelRank::Selected
+        } else {
+            LabelRank::Door
+        };
+        let color = outline_colour(ItemId::Door(i), check, selection, PlanStyle::DOOR);
+        paint_door(painter, camera, doc, i, d, color, |text, at, angle| {
+            labels.along(rank, text, at, angle, font - 1.0, 200.0, color);
+        });
     }
 }
+
+/// Furniture narrower than this on screen, points, is not named: its name
+/// would be smaller than can be read, or spill over its neighbours.
+const MIN_BOX_POINTS: f32 = 10.0;
 
 fn outline_colour(item: ItemId, check: &LiveCheck, selection: &Selection, normal: Color32) -> Color32 {
     if selection.contains(item) {
@@ -87,34 +99,46 @@ fn outline_colour(item: ItemId, check: &LiveCheck, selection: &Selection, normal
     }
 }
 
-/// The name along a box's long side, as large as fits.
-fn paint_box_label(painter: &Painter, camera: &PlanCamera, b: &ObstacleBox, font: f32) {
+/// The name along a box's long side, as large as fits within it. A box
+/// too small on screen for its name (zoomed out) goes unnamed unless it is
+/// selected: a name spilling over its neighbours is what piled labels up.
+fn box_label(labels: &mut PlanLabels, camera: &PlanCamera, b: &ObstacleBox, font: f32, selected: bool) {
     let (w, d) = (b.half_extents_m.x, b.half_extents_m.y);
     let (yaw, long) = if w >= d {
         (b.yaw_rad, 2.0 * w)
     } else {
         (b.yaw_rad + std::f64::consts::FRAC_PI_2, 2.0 * d)
     };
-    paint_label(
-        painter,
+    let short = camera.length(2.0 * w.min(d));
+    if !selected && short < MIN_BOX_POINTS {
+        return;
+    }
+    let rank = if selected {
+        LabelRank::Selected
+    } else {
+        LabelRank::Furniture
+    };
+    labels.along(
+        rank,
+        &b.name,
         camera.to_screen(b.centre_m.truncate()),
         screen_angle(yaw),
-        &b.name,
         font,
-        camera.length(long) - 4.0,
+        camera.length(long),
         PlanStyle::TEXT,
     );
 }
 
-/// A door: the opening's jambs, a swing arc and the leaf, and its name.
+/// A door: the opening's jambs, a swing arc and the leaf; its name, where
+/// and at what screen angle, goes to `label`.
 fn paint_door(
     painter: &Painter,
     camera: &PlanCamera,
     doc: &Document,
     index: usize,
     door: &quakesway_sim::scenario::Door,
-    font: f32,
     color: Color32,
+    label: impl FnOnce(&str, egui::Pos2, f32),
 ) {
     let c = DVec2::from(door.centre_m);
     // The wall it cuts, for its direction; a door on no wall is drawn flat.
@@ -162,13 +186,5 @@ fn paint_door(
     // Named outside the room, along its wall like the wall's own name.
     let name = doc.item_name(ItemId::Door(index));
     let at = c - n * (0.5 * t + 9.0 / camera.points_per_m);
-    paint_label(
-        painter,
-        camera.to_screen(at),
-        screen_angle(u.to_angle()),
-        &name,
-        font - 1.0,
-        200.0,
-        color,
-    );
+    label(&name, camera.to_screen(at), screen_angle(u.to_angle()));
 }

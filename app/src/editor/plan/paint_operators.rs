@@ -4,13 +4,14 @@ use quakesway_sim::contact::ContactKey;
 use quakesway_sim::injury::Severity;
 use quakesway_sim::runner::Frame;
 
-use super::paint_text::{paint_wrapped_label, screen_dir};
+use super::paint_text::screen_dir;
+use super::plan_labels::{LabelRank, PlanLabels};
 use super::{PlanCamera, PlanStyle};
 use crate::editor::document::{Document, ItemId, LiveCheck, Selection};
 
 /// Each operator's start (the hip particle's footprint), heading arrow,
-/// name, and route through the waypoints to the goal. `faded` draws them
-/// as ghosts behind a run being shown.
+/// and route through the waypoints to the goal; names go to `labels`.
+/// `faded` draws them as unnamed ghosts behind a run being shown.
 pub fn paint_design_operators(
     painter: &Painter,
     camera: &PlanCamera,
@@ -18,6 +19,7 @@ pub fn paint_design_operators(
     check: &LiveCheck,
     selection: &Selection,
     faded: bool,
+    labels: &mut PlanLabels,
 ) {
     let alpha = if faded { 0.35 } else { 1.0 };
     let font = (0.28 * camera.points_per_m).clamp(9.0, 13.0) as f32;
@@ -63,14 +65,12 @@ pub fn paint_design_operators(
             // Operators stand about 2 m apart at their consoles: wrap long
             // names to that width so neighbours' names do not run together.
             let wrap = camera.length(1.6).clamp(60.0, 160.0);
-            paint_wrapped_label(
-                painter,
-                centre + egui::vec2(0.0, radius + 2.0),
-                &o.name,
-                font,
-                wrap,
-                PlanStyle::TEXT,
-            );
+            let rank = if selection.contains(item) {
+                LabelRank::Selected
+            } else {
+                LabelRank::Operator
+            };
+            labels.around(rank, &o.name, centre, radius, font, wrap, PlanStyle::TEXT);
         }
     }
 }
@@ -87,6 +87,7 @@ fn paint_goal(painter: &Painter, at: egui::Pos2, color: Color32) {
 /// heading, the CoP reference, and every active contact with its force.
 /// With `severities` (a finished run), a ring around each hip in the colour
 /// of the operator's injury severity, the mode colours kept inside it.
+/// Names go to `labels`.
 pub fn paint_frame(
     painter: &Painter,
     camera: &PlanCamera,
@@ -94,6 +95,7 @@ pub fn paint_frame(
     check: &LiveCheck,
     frame: &Frame,
     severities: Option<&[Severity]>,
+    labels: &mut PlanLabels,
 ) {
     let font = (0.28 * camera.points_per_m).clamp(9.0, 13.0) as f32;
     for (i, op) in frame.operators.iter().enumerate() {
@@ -140,10 +142,12 @@ pub fn paint_frame(
         );
         if let Some(spec) = doc.scenario.operators.get(i) {
             let wrap = camera.length(1.6).clamp(60.0, 160.0);
-            paint_wrapped_label(
-                painter,
-                hip + egui::vec2(0.0, camera.length(r_hip) + 2.0),
+            let radius = camera.length(r_hip).max(3.0);
+            labels.around(
+                LabelRank::Operator,
                 &spec.name,
+                hip,
+                radius,
                 font - 1.0,
                 wrap,
                 PlanStyle::TEXT,

@@ -7,6 +7,7 @@ use super::paint_grid::{paint_floor_and_grid, paint_rulers};
 use super::paint_layout::paint_layout;
 use super::paint_marks::{paint_handles, paint_hover_note, paint_issue_markers, paint_marquee};
 use super::paint_operators::{paint_design_operators, paint_frame};
+use super::plan_labels::PlanLabels;
 use super::{DragKind, PlanDrag, PlanStyle, Tool};
 use crate::editor::EditorApp;
 use crate::editor::document::{FurnitureTemplate, ItemId};
@@ -233,13 +234,31 @@ fn paint(ui: &Ui, app: &mut EditorApp, response: &egui::Response) {
     let painter = ui.painter_at(app.camera.rect);
     let camera = app.camera;
     paint_floor_and_grid(&painter, &camera, app.doc.layout.floor_size_m);
-    paint_layout(&painter, &camera, &app.doc, &app.check, &app.selection);
+    let mut labels = PlanLabels::default();
+    paint_layout(&painter, &camera, &app.doc, &app.check, &app.selection, &mut labels);
     let frame = app.run.frame_to_show().cloned();
-    paint_design_operators(&painter, &camera, &app.doc, &app.check, &app.selection, frame.is_some());
+    paint_design_operators(
+        &painter,
+        &camera,
+        &app.doc,
+        &app.check,
+        &app.selection,
+        frame.is_some(),
+        &mut labels,
+    );
     if let Some(frame) = &frame {
         let severities = app.run.severities_to_show();
-        paint_frame(&painter, &camera, &app.doc, &app.check, frame, severities.as_deref());
+        paint_frame(
+            &painter,
+            &camera,
+            &app.doc,
+            &app.check,
+            frame,
+            severities.as_deref(),
+            &mut labels,
+        );
     }
+    app.plan_labels = labels.paint(&painter);
     let hs = handles(&app.doc, &app.selection, &app.check.hip_radius_m);
     let anchor = app.selection.single().and_then(|i| app.doc.anchor_m(i));
     paint_handles(&painter, &camera, &hs, anchor);
