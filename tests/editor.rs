@@ -783,6 +783,55 @@ fn clicking_a_history_entry_brings_the_document_to_the_state_after_it() {
 }
 
 #[test]
+fn a_furniture_or_operator_tool_outlines_what_a_click_would_place() {
+    use quakesway_app::editor::plan::PlacementPreview;
+    let mut h = harness(None);
+    assert!(h.state().placement_preview().is_none());
+    click_button(&mut h, "Cabinet");
+    let p = floor(&h, 3.04, 2.97);
+    h.event(Event::PointerMoved(p));
+    h.run();
+    let Some(PlacementPreview::Furniture(preview)) = h.state().placement_preview().cloned() else {
+        panic!("no cabinet outline: {:?}", h.state().placement_preview());
+    };
+    assert_eq!(preview.centre_m, [3.0, 3.0], "snapped to the grid as a click is");
+    assert_eq!(
+        (preview.kind, preview.size_m),
+        (FurnitureKind::Cabinet, [1.2, 0.6, 2.0])
+    );
+    click_at(&mut h, p);
+    let placed = &h.state().document().layout.furniture[0];
+    assert_eq!(
+        (placed.kind, placed.centre_m, placed.size_m, placed.yaw_deg),
+        (preview.kind, preview.centre_m, preview.size_m, preview.yaw_deg),
+        "the piece lands where it was outlined"
+    );
+    assert!(
+        h.state().placement_preview().is_none(),
+        "placed: back to Select, no outline"
+    );
+
+    click_button(&mut h, "Operator");
+    let p = floor(&h, 1.52, 4.46);
+    h.event(Event::PointerMoved(p));
+    h.run();
+    let Some(PlacementPreview::Operator(preview)) = h.state().placement_preview().cloned() else {
+        panic!("no operator outline: {:?}", h.state().placement_preview());
+    };
+    assert_eq!(preview.start_m, [1.5, 4.5]);
+    click_at(&mut h, p);
+    let placed = &h.state().document().scenario.operators[0];
+    assert_eq!(
+        (placed.start_m, placed.heading_deg),
+        (preview.start_m, preview.heading_deg)
+    );
+
+    // Off the plan (over the tools), nothing is outlined.
+    click_button(&mut h, "Desk");
+    assert!(h.state().placement_preview().is_none());
+}
+
+#[test]
 fn plan_labels_never_overlap_and_small_furniture_goes_unnamed_when_zoomed_out() {
     let mut h = harness(Some(repo().join("scenarios/control-room-evacuation.ron")));
     let overlaps = |labels: &[(String, egui::Rect)]| -> Vec<(String, String)> {

@@ -7,7 +7,7 @@ use super::{LayoutQuestion, PendingAction, ScreenshotRequest, SideTab, new_docum
 use crate::editor::document::{ClipItem, Document, History, LiveCheck, Selection};
 use crate::editor::files::{DocumentFiles, EditorSettings, FileDialog};
 use crate::editor::motion::MotionPreview;
-use crate::editor::plan::{PlanCamera, PlanDrag, Tool};
+use crate::editor::plan::{PlacementPreview, PlanCamera, PlanDrag, Tool};
 use crate::editor::run::RunView;
 
 /// How the editor starts.
@@ -70,6 +70,8 @@ pub struct EditorApp {
     pub(crate) quit_confirmed: bool,
     /// The floor point under the pointer in the last frame.
     pub(crate) pointer_m: Option<DVec2>,
+    /// What a click of the placing tool would put down, as drawn in the last frame.
+    pub(crate) placement_preview: Option<PlacementPreview>,
     /// The plan's labels shown in the last frame, with their screen rectangles.
     pub(crate) plan_labels: Vec<(String, egui::Rect)>,
 }
@@ -115,6 +117,7 @@ impl EditorApp {
             title: String::new(),
             quit_confirmed: false,
             pointer_m: None,
+            placement_preview: None,
             plan_labels: Vec::new(),
         };
         app.out_dir = app.default_out_dir();
@@ -180,6 +183,12 @@ impl EditorApp {
     /// The screen position of a floor point in the plan view (as of the last frame).
     pub fn floor_to_screen(&self, p_m: [f64; 2]) -> Pos2 {
         self.camera.to_screen(DVec2::from(p_m))
+    }
+
+    /// What a click of the chosen placing tool would put down where the
+    /// pointer is, as outlined in the last frame.
+    pub fn placement_preview(&self) -> Option<&PlacementPreview> {
+        self.placement_preview.as_ref()
     }
 
     /// The names shown on the plan in the last frame, with their screen

@@ -7,6 +7,7 @@ mod paint_layout;
 mod paint_marks;
 mod paint_operators;
 mod paint_text;
+mod placement_preview;
 mod plan_camera;
 mod plan_drag;
 mod plan_labels;
@@ -16,6 +17,7 @@ mod tool;
 
 pub use hit_test::{Handle, Hit, closest_on_segment, distance_to_segment, handles, hit_test, items_in_box};
 pub use label_placer::LabelPlacer;
+pub use placement_preview::PlacementPreview;
 pub use plan_camera::PlanCamera;
 pub use plan_drag::{DragKind, PlanDrag};
 pub use plan_style::PlanStyle;

@@ -1,7 +1,8 @@
-use egui::{Align2, Color32, FontId, Painter, Pos2, Rect, Stroke, StrokeKind, vec2};
+use egui::{Align2, Color32, FontId, Painter, Pos2, Rect, Shape, Stroke, StrokeKind, vec2};
 use glam::DVec2;
 
-use super::{Handle, PlanCamera, PlanStyle};
+use super::paint_text::screen_dir;
+use super::{Handle, PlacementPreview, PlanCamera, PlanStyle};
 use crate::editor::document::LiveCheck;
 
 /// A marker at every located issue: a red ring for errors, amber for
@@ -85,4 +86,33 @@ pub fn paint_hover_note(painter: &Painter, at: Pos2, text: &str) {
     let rect = Rect::from_min_size(at + vec2(14.0, 14.0), galley.size() + vec2(10.0, 6.0));
     painter.rect_filled(rect, 4.0, Color32::from_black_alpha(230));
     painter.galley(rect.min + vec2(5.0, 3.0), galley, PlanStyle::TEXT);
+}
+
+/// The outline of what a click would place: translucent, so that the room
+/// under it stays visible while the pointer looks for a spot.
+pub fn paint_placement_preview(painter: &Painter, camera: &PlanCamera, preview: &PlacementPreview) {
+    let fill = PlanStyle::SELECTED.gamma_multiply(0.18);
+    let stroke = Stroke::new(1.5, PlanStyle::SELECTED.gamma_multiply(0.8));
+    match preview {
+        PlacementPreview::Furniture(f) => {
+            let u = DVec2::from_angle(f.yaw_deg.to_radians());
+            let c = DVec2::from(f.centre_m);
+            let (hw, hd) = (0.5 * f.size_m[0] * u, 0.5 * f.size_m[1] * u.perp());
+            let corners = [c - hw - hd, c + hw - hd, c + hw + hd, c - hw + hd];
+            let points = corners.iter().map(|p| camera.to_screen(*p)).collect();
+            painter.add(Shape::convex_polygon(points, fill, stroke));
+            painter.circle_filled(camera.to_screen(c), 2.5, stroke.color);
+        }
+        PlacementPreview::Operator(o) => {
+            let centre = camera.to_screen(DVec2::from(o.start_m));
+            let radius = camera.length(o.effective_body().hip_radius_m).max(3.0);
+            painter.circle(centre, radius, fill, stroke);
+            let heading = o
+                .heading_deg
+                .unwrap_or(PlacementPreview::OPERATOR_HEADING_DEG)
+                .to_radians();
+            let arrow = screen_dir(heading) * (radius + camera.length(0.3).max(8.0));
+            painter.arrow(centre, arrow, stroke);
+        }
+    }
 }

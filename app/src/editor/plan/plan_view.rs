@@ -1,14 +1,16 @@
 use egui::{Align2, FontId, PointerButton, Sense, Ui};
 use glam::DVec2;
-use quakesway_sim::scenario::{Door, OperatorSpec, Wall};
+use quakesway_sim::scenario::{Door, Wall};
 
 use super::hit_test::{Hit, closest_on_segment, distance_to_segment, handles, hit_test, items_in_box};
 use super::paint_grid::{paint_floor_and_grid, paint_rulers};
 use super::paint_layout::paint_layout;
-use super::paint_marks::{paint_handles, paint_hover_note, paint_issue_markers, paint_marquee};
+use super::paint_marks::{
+    paint_handles, paint_hover_note, paint_issue_markers, paint_marquee, paint_placement_preview,
+};
 use super::paint_operators::{paint_design_operators, paint_frame};
 use super::plan_labels::PlanLabels;
-use super::{DragKind, PlanDrag, PlanStyle, Tool};
+use super::{DragKind, PlacementPreview, PlanDrag, PlanStyle, Tool};
 use crate::editor::EditorApp;
 use crate::editor::document::{FurnitureTemplate, ItemId};
 
@@ -143,7 +145,8 @@ fn place_tool(app: &mut EditorApp, response: &egui::Response, tool: Tool) {
         return;
     };
     let raw = app.camera.to_floor(at);
-    let p = app.settings.snap.point(raw);
+    let snap = app.settings.snap;
+    let p = snap.point(raw);
     match tool {
         Tool::Select => {}
         Tool::Wall => match app.wall_chain {
@@ -188,7 +191,9 @@ fn place_tool(app: &mut EditorApp, response: &egui::Response, tool: Tool) {
             let template = FurnitureTemplate::of_kind(kind);
             app.edit(format!("Place {}", template.label.to_lowercase()), |doc, selection| {
                 let name = doc.unique_furniture_name(kind.name());
-                doc.layout.furniture.push(template.place(name, p.to_array()));
+                doc.layout
+                    .furniture
+                    .push(PlacementPreview::furniture(kind, name, raw, &snap));
                 selection.set(ItemId::Furniture(doc.layout.furniture.len() - 1));
             });
             app.tool = Tool::Select;
@@ -196,9 +201,9 @@ fn place_tool(app: &mut EditorApp, response: &egui::Response, tool: Tool) {
         Tool::Operator => {
             app.edit("Place operator", |doc, selection| {
                 let name = doc.unique_operator_name("operator");
-                let mut op = OperatorSpec::standing(name, p.to_array());
-                op.heading_deg = Some(90.0);
-                doc.scenario.operators.push(op);
+                doc.scenario
+                    .operators
+                    .push(PlacementPreview::operator(name, raw, &snap));
                 selection.set(ItemId::Operator(doc.scenario.operators.len() - 1));
             });
             app.tool = Tool::Select;
@@ -259,6 +264,12 @@ fn paint(ui: &Ui, app: &mut EditorApp, response: &egui::Response) {
         );
     }
     app.plan_labels = labels.paint(&painter);
+    app.placement_preview = app
+        .pointer_m
+        .and_then(|p| PlacementPreview::of(app.tool, p, &app.settings.snap));
+    if let Some(preview) = &app.placement_preview {
+        paint_placement_preview(&painter, &camera, preview);
+    }
     let hs = handles(&app.doc, &app.selection, &app.check.hip_radius_m);
     let anchor = app.selection.single().and_then(|i| app.doc.anchor_m(i));
     paint_handles(&painter, &camera, &hs, anchor);
