@@ -892,3 +892,206 @@ fn selecting_a_contact_shows_the_inspector_and_moves_the_cursor_to_its_peak() {
     let rerun = h.get_by_label("Open in Rerun at this contact");
     assert!(!rerun.accesskit_node().is_disabled(), "the run has a recording");
 }
+
+// --- Plan, plot, slider, history and preview ---
+
+/// Which of the history list's `entries` is shown as the current one.
+fn current_history_entry(h: &Harness<'_, EditorApp>, entries: &[&'static str]) -> Vec<&'static str> {
+    use egui_kittest::kittest::NodeT as _;
+    entries
+        .iter()
+        .copied()
+        .filter(|e| h.get_by_label(e).accesskit_node().toggled() == Some(egui::accesskit::Toggled::True))
+        .collect()
+}
+
+#[test]
+fn clicking_a_history_entry_brings_the_document_to_the_state_after_it() {
+    let mut h = harness(None);
+    let opened = h.state().document().clone();
+    click_button(&mut h, "Console");
+    let p = floor(&h, 5.0, 5.0);
+    click_at(&mut h, p);
+    let after_console = h.state().document().clone();
+    click_button(&mut h, "Operator");
+    let p = floor(&h, 5.0, 3.0);
+    click_at(&mut h, p);
+    let after_operator = h.state().document().clone();
+    let (a, b) = (floor(&h, 5.0, 5.0), floor(&h, 6.5, 5.5));
+    drag(&mut h, a, b);
+    let after_move = h.state().document().clone();
+    let entries = ["As opened", "Place console", "Place operator", "Move console-1"];
+    assert_eq!(current_history_entry(&h, &entries), ["Move console-1"]);
+
+    // Two entries back: the console where it was placed, no operator yet.
+    h.get_by_label("Place console").click();
+    h.run();
+    let doc = h.state().document();
+    assert_eq!(doc.layout.furniture, after_console.layout.furniture);
+    assert_eq!(doc.scenario.operators, after_console.scenario.operators);
+    assert!(doc.scenario.operators.is_empty());
+    assert_eq!(doc.layout.furniture[0].centre_m, [5.0, 5.0]);
+    assert_eq!(*doc, after_console);
+    assert_eq!(current_history_entry(&h, &entries), ["Place console"]);
+    assert_eq!(h.state().history().redo_label(), Some("Place operator"));
+
+    // Forward past both undone entries, back to the start, and to the middle.
+    h.get_by_label("Move console-1").click();
+    h.run();
+    assert_eq!(*h.state().document(), after_move);
+    assert_eq!(current_history_entry(&h, &entries), ["Move console-1"]);
+    h.get_by_label("As opened").click();
+    h.run();
+    assert_eq!(*h.state().document(), opened);
+    assert_eq!(current_history_entry(&h, &entries), ["As opened"]);
+    h.get_by_label("Place operator").click();
+    h.run();
+    assert_eq!(*h.state().document(), after_operator);
+    assert_eq!(current_history_entry(&h, &entries), ["Place operator"]);
+    // The entries themselves are all kept.
+    assert_eq!(h.state().history().len(), 3);
+}
+
+#[test]
+fn a_furniture_or_operator_tool_outlines_what_a_click_would_place() {
+    use quakesway_app::editor::plan::PlacementPreview;
+    let mut h = harness(None);
+    assert!(h.state().placement_preview().is_none());
+    click_button(&mut h, "Cabinet");
+    let p = floor(&h, 3.04, 2.97);
+    h.event(Event::PointerMoved(p));
+    h.run();
+    let Some(PlacementPreview::Furniture(preview)) = h.state().placement_preview().cloned() else {
+        panic!("no cabinet outline: {:?}", h.state().placement_preview());
+    };
+    assert_eq!(preview.centre_m, [3.0, 3.0], "snapped to the grid as a click is");
+    assert_eq!(
+        (preview.kind, preview.size_m),
+        (FurnitureKind::Cabinet, [1.2, 0.6, 2.0])
+    );
+    click_at(&mut h, p);
+    let placed = &h.state().document().layout.furniture[0];
+    assert_eq!(
+        (placed.kind, placed.centre_m, placed.size_m, placed.yaw_deg),
+        (preview.kind, preview.centre_m, preview.size_m, preview.yaw_deg),
+        "the piece lands where it was outlined"
+    );
+    assert!(
+        h.state().placement_preview().is_none(),
+        "placed: back to Select, no outline"
+    );
+
+    click_button(&mut h, "Operator");
+    let p = floor(&h, 1.52, 4.46);
+    h.event(Event::PointerMoved(p));
+    h.run();
+    let Some(PlacementPreview::Operator(preview)) = h.state().placement_preview().cloned() else {
+        panic!("no operator outline: {:?}", h.state().placement_preview());
+    };
+    assert_eq!(preview.start_m, [1.5, 4.5]);
+    click_at(&mut h, p);
+    let placed = &h.state().document().scenario.operators[0];
+    assert_eq!(
+        (placed.start_m, placed.heading_deg),
+        (preview.start_m, preview.heading_deg)
+    );
+
+    // Off the plan (over the tools), nothing is outlined.
+    click_button(&mut h, "Desk");
+    assert!(h.state().placement_preview().is_none());
+}
+
+#[test]
+fn plan_labels_never_overlap_and_small_furniture_goes_unnamed_when_zoomed_out() {
+    let mut h = harness(Some(repo().join("scenarios/control-room-evacuation.ron")));
+    let overlaps = |labels: &[(String, egui::Rect)]| -> Vec<(String, String)> {
+        let mut out = Vec::new();
+        for (k, (a, ra)) in labels.iter().enumerate() {
+            for (b, rb) in &labels[k + 1..] {
+                if ra.intersects(*rb) {
+                    out.push((a.clone(), b.clone()));
+                }
+            }
+        }
+        out
+    };
+    let fitted = h.state().plan_labels().to_vec();
+    let names: Vec<&str> = fitted.iter().map(|(n, _)| n.as_str()).collect();
+    for name in [
+        "reactor operator",
+        "console-3",
+        "cabinet-w1",
+        "large display panel",
+        "main door",
+    ] {
+        assert!(names.contains(&name), "{name} shown at the fitted zoom: {names:?}");
+    }
+    assert_eq!(overlaps(&fitted), []);
+
+    // Select a cabinet, then zoom far out about the middle of the room.
+    let p = floor(&h, 0.67, 6.0);
+    click_at(&mut h, p);
+    assert_eq!(h.state().selection().items().count(), 1);
+    let centre = floor(&h, 10.0, 8.0);
+    h.event(Event::PointerMoved(centre));
+    h.event(Event::Zoom(0.25));
+    h.run();
+    let zoomed = h.state().plan_labels().to_vec();
+    let names: Vec<&str> = zoomed.iter().map(|(n, _)| n.as_str()).collect();
+    assert_eq!(overlaps(&zoomed), [], "{zoomed:?}");
+    assert!(
+        names.contains(&"cabinet-w1"),
+        "the selected cabinet keeps its name: {names:?}"
+    );
+    assert!(
+        !names.contains(&"cabinet-w2"),
+        "other cabinets are too small to name: {names:?}"
+    );
+    assert!(zoomed.len() < fitted.len());
+    assert!(
+        names.iter().any(|n| n.ends_with("operator")),
+        "operators keep names first: {names:?}"
+    );
+}
+
+#[test]
+fn the_time_slider_takes_the_width_of_the_status_bar() {
+    let dir = tempfile::tempdir().unwrap();
+    let scenario = still_scenario(dir.path(), 0.3);
+    let mut h = harness(Some(scenario));
+    h.state_mut().set_output_folder(None);
+    click_button(&mut h, "Runs");
+    click_button(&mut h, "▶ Run");
+    assert!(
+        wait_until(&mut h, Duration::from_secs(120), |app| app.run_view().result.is_some()),
+        "the run did not end: {:?}",
+        h.state().run_view().status
+    );
+    h.run();
+    let slider = h.get_by_role_and_label(egui::accesskit::Role::Slider, "Time");
+    let width = slider.rect().width();
+    // The window is 1500 points wide; the controls after the slider need
+    // about 600 of them.
+    assert!(width > 700.0, "the time slider is only {width} points wide");
+}
+
+#[test]
+fn the_ground_motion_key_is_below_the_plot_where_it_covers_nothing() {
+    let mut h = harness(Some(repo().join("scenarios/control-room-evacuation.ron")));
+    click_button(&mut h, "Ground motion");
+    // The tab shows the record once it has loaded in the background.
+    let start = Instant::now();
+    while h.query_by_label("Ground-motion plot").is_none() && start.elapsed() < Duration::from_secs(60) {
+        std::thread::sleep(Duration::from_millis(20));
+        h.step();
+    }
+    h.run();
+    let plot = h.get_by_label("Ground-motion plot").rect();
+    for key in ["━ composite", "━ walking threshold 60 gal", "━ walking trigger"] {
+        let entry = h.get_by_label_contains(key).rect();
+        assert!(
+            entry.top() >= plot.bottom(),
+            "{key} at {entry:?} is not below the plot at {plot:?}"
+        );
+    }
+}

@@ -9,6 +9,7 @@ mod issues_panel;
 mod menu_bar;
 mod operator_properties;
 mod operator_results;
+mod plot_ticks;
 mod properties_panel;
 mod results_panel;
 mod run_panel;

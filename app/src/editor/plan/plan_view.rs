@@ -1,13 +1,16 @@
 use egui::{Align2, FontId, PointerButton, Sense, Ui};
 use glam::DVec2;
-use quakesway_sim::scenario::{Door, OperatorSpec, Wall};
+use quakesway_sim::scenario::{Door, Wall};
 
 use super::hit_test::{Hit, closest_on_segment, distance_to_segment, handles, hit_test, items_in_box};
 use super::paint_grid::{paint_floor_and_grid, paint_rulers};
 use super::paint_layout::paint_layout;
-use super::paint_marks::{paint_handles, paint_hover_note, paint_issue_markers, paint_marquee};
+use super::paint_marks::{
+    paint_handles, paint_hover_note, paint_issue_markers, paint_marquee, paint_placement_preview,
+};
 use super::paint_operators::{paint_design_operators, paint_frame};
-use super::{DragKind, PlanDrag, PlanStyle, Tool};
+use super::plan_labels::PlanLabels;
+use super::{DragKind, PlacementPreview, PlanDrag, PlanStyle, Tool};
 use crate::editor::EditorApp;
 use crate::editor::document::{FurnitureTemplate, ItemId};
 
@@ -142,7 +145,8 @@ fn place_tool(app: &mut EditorApp, response: &egui::Response, tool: Tool) {
         return;
     };
     let raw = app.camera.to_floor(at);
-    let p = app.settings.snap.point(raw);
+    let snap = app.settings.snap;
+    let p = snap.point(raw);
     match tool {
         Tool::Select => {}
         Tool::Wall => match app.wall_chain {
@@ -187,7 +191,9 @@ fn place_tool(app: &mut EditorApp, response: &egui::Response, tool: Tool) {
             let template = FurnitureTemplate::of_kind(kind);
             app.edit(format!("Place {}", template.label.to_lowercase()), |doc, selection| {
                 let name = doc.unique_furniture_name(kind.name());
-                doc.layout.furniture.push(template.place(name, p.to_array()));
+                doc.layout
+                    .furniture
+                    .push(PlacementPreview::furniture(kind, name, raw, &snap));
                 selection.set(ItemId::Furniture(doc.layout.furniture.len() - 1));
             });
             app.tool = Tool::Select;
@@ -195,9 +201,9 @@ fn place_tool(app: &mut EditorApp, response: &egui::Response, tool: Tool) {
         Tool::Operator => {
             app.edit("Place operator", |doc, selection| {
                 let name = doc.unique_operator_name("operator");
-                let mut op = OperatorSpec::standing(name, p.to_array());
-                op.heading_deg = Some(90.0);
-                doc.scenario.operators.push(op);
+                doc.scenario
+                    .operators
+                    .push(PlacementPreview::operator(name, raw, &snap));
                 selection.set(ItemId::Operator(doc.scenario.operators.len() - 1));
             });
             app.tool = Tool::Select;
@@ -233,12 +239,36 @@ fn paint(ui: &Ui, app: &mut EditorApp, response: &egui::Response) {
     let painter = ui.painter_at(app.camera.rect);
     let camera = app.camera;
     paint_floor_and_grid(&painter, &camera, app.doc.layout.floor_size_m);
-    paint_layout(&painter, &camera, &app.doc, &app.check, &app.selection);
+    let mut labels = PlanLabels::default();
+    paint_layout(&painter, &camera, &app.doc, &app.check, &app.selection, &mut labels);
     let frame = app.run.frame_to_show().cloned();
-    paint_design_operators(&painter, &camera, &app.doc, &app.check, &app.selection, frame.is_some());
+    paint_design_operators(
+        &painter,
+        &camera,
+        &app.doc,
+        &app.check,
+        &app.selection,
+        frame.is_some(),
+        &mut labels,
+    );
     if let Some(frame) = &frame {
         let severities = app.run.severities_to_show();
-        paint_frame(&painter, &camera, &app.doc, &app.check, frame, severities.as_deref());
+        paint_frame(
+            &painter,
+            &camera,
+            &app.doc,
+            &app.check,
+            frame,
+            severities.as_deref(),
+            &mut labels,
+        );
+    }
+    app.plan_labels = labels.paint(&painter);
+    app.placement_preview = app
+        .pointer_m
+        .and_then(|p| PlacementPreview::of(app.tool, p, &app.settings.snap));
+    if let Some(preview) = &app.placement_preview {
+        paint_placement_preview(&painter, &camera, preview);
     }
     let hs = handles(&app.doc, &app.selection, &app.check.hip_radius_m);
     let anchor = app.selection.single().and_then(|i| app.doc.anchor_m(i));
