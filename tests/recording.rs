@@ -123,7 +123,6 @@ fn a_recording_of_case_a_is_true_to_the_simulation() {
         EntityPaths::FLOOR_ACCELERATION,
         EntityPaths::WALK_THRESHOLD,
         EntityPaths::FLOOR_DISPLACEMENT,
-        EntityPaths::EVENTS,
         EntityPaths::LEGEND,
         EntityPaths::SUMMARY,
     ] {
@@ -323,9 +322,17 @@ fn a_recording_of_case_a_is_true_to_the_simulation() {
     assert_eq!(threshold.len(), 2);
     assert!(threshold.iter().all(|(_, v)| v == &[60.0]));
 
-    // Every event, with both parties of a contact.
-    let events = rec.rows_text(&format!("/{}", EntityPaths::EVENTS), "TextLog:text");
+    // Every event, with both parties of a contact, in the log of its
+    // operator (a contact's first party), so that the log filters by operator.
     let reported = summary["events"].as_array().unwrap();
+    let mut events = Vec::new();
+    for op in ["model-1", "model-2"] {
+        let own = rec.rows_text(&EntityPaths::events_of(op).to_string(), "TextLog:text");
+        let of_op = reported.iter().filter(|e| e["operator"] == op).count();
+        assert_eq!(own.len(), of_op, "{op}'s events");
+        assert!(own.iter().all(|(_, t)| t[0].contains(&format!("{op}:"))), "{own:?}");
+        events.extend(own);
+    }
     assert_eq!(events.len(), reported.len());
     assert!(
         events

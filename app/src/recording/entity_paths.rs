@@ -64,9 +64,10 @@ use rerun::{EntityPath, EntityPathPart};
 /// - `series/floor/walk_threshold`: the walking threshold, gal.
 /// - `series/floor/displacement`: the floor's displacement x, y, z, cm.
 ///
-/// Events: `events`, a text log (walking start, contact start and end with
-/// both parties, falls, landings, goals reached); at the end `summary`, the
-/// run's text summary.
+/// Events: `events/<name>`, a text log per operator (walking start, contact
+/// start and end with both parties, falls, landings, goals reached), shown
+/// together in the Events view and marked on the time panel per operator;
+/// at the end `summary`, the run's text summary.
 ///
 /// Injury findings (MODEL.md §8), logged at the end of the run, each at its
 /// own time on `sim_time`:
@@ -104,7 +105,7 @@ impl EntityPaths {
     pub const FLOOR_DISPLACEMENT: &'static str = "series/floor/displacement";
     /// Floor series.
     pub const FLOOR_SERIES: &'static str = "series/floor";
-    /// The event log.
+    /// The event logs, one per operator below it.
     pub const EVENTS: &'static str = "events";
     /// The legend.
     pub const LEGEND: &'static str = "legend";
@@ -112,6 +113,12 @@ impl EntityPaths {
     pub const SUMMARY: &'static str = "summary";
     /// The injury findings' text log.
     pub const FINDINGS: &'static str = "findings";
+
+    /// `events/<operator>`: the events of one operator (of a contact, its
+    /// first party).
+    pub fn events_of(operator: &str) -> EntityPath {
+        Self::join(&["events"], operator, &[])
+    }
 
     /// `world/room/operators/<operator>/<leaf>`: `body`, `route` or `goal`.
     pub fn operator(operator: &str, leaf: &str) -> EntityPath {

@@ -381,17 +381,26 @@ impl RecordingWorker {
         Ok(())
     }
 
+    /// The events, each under its operator's entity, so that the viewer's
+    /// log can be narrowed to one operator and the time panel marks each
+    /// operator's events on its own row.
     fn events(&mut self, events: &[Event]) -> anyhow::Result<()> {
-        let texts = events.iter().map(|e| e.to_string().trim_start().to_owned());
-        let levels = events.iter().map(|e| TextLogLevel::from(event_level(&e.kind)));
-        self.rec.send_columns(
-            EntityPath::from(EntityPaths::EVENTS),
-            [time_column(events.iter().map(|e| e.secs))],
-            TextLog::update_fields()
-                .with_many_text(texts)
-                .with_many_level(levels)
-                .columns_of_unit_batches()?,
-        )?;
+        let mut operators: Vec<&str> = events.iter().map(|e| e.operator.as_str()).collect();
+        operators.sort_unstable();
+        operators.dedup();
+        for op in operators {
+            let of = || events.iter().filter(move |e| e.operator == op);
+            let texts = of().map(|e| e.to_string().trim_start().to_owned());
+            let levels = of().map(|e| TextLogLevel::from(event_level(&e.kind)));
+            self.rec.send_columns(
+                EntityPaths::events_of(op),
+                [time_column(of().map(|e| e.secs))],
+                TextLog::update_fields()
+                    .with_many_text(texts)
+                    .with_many_level(levels)
+                    .columns_of_unit_batches()?,
+            )?;
+        }
         Ok(())
     }
 }
