@@ -893,6 +893,75 @@ fn selecting_a_contact_shows_the_inspector_and_moves_the_cursor_to_its_peak() {
     assert!(!rerun.accesskit_node().is_disabled(), "the run has a recording");
 }
 
+#[test]
+fn the_inspector_shows_the_contact_curve_at_step_resolution_and_steps_the_cursor() {
+    let mut h = results_of("console-impact.ron");
+    let result = h.state().run_view().result.as_ref().unwrap();
+    let dt = result.scenario.scenario.dt_secs;
+    let frame = 1.0 / result.scenario.scenario.output_rate_hz;
+    let worst = ended_contacts(&result.summary)
+        .into_iter()
+        .max_by(|a, b| a.2.total_cmp(&b.2))
+        .unwrap();
+    let (top, _) = contact_rows(&h).remove(0);
+    h.get_by_label(&top).click();
+    h.run();
+    use quakesway_app::editor::results::CurveState;
+    let start = Instant::now();
+    let curve = loop {
+        h.step();
+        match h.state_mut().contact_curve() {
+            CurveState::Ready(c) => break c.clone(),
+            CurveState::Loading(_) if start.elapsed() < Duration::from_secs(60) => {
+                std::thread::sleep(Duration::from_millis(10));
+            }
+            other => panic!("no curve: {other:?}"),
+        }
+    };
+    // The curve is the run's: its peak is the contact's, at its time, and
+    // the rows around it are one step apart.
+    let (peak_at, peak_n) = curve
+        .times_secs
+        .iter()
+        .zip(curve.normal_n.iter().zip(&curve.tangential_n))
+        .map(|(t, (n, f))| (*t, n.hypot(*f)))
+        .max_by(|a, b| a.1.total_cmp(&b.1))
+        .unwrap();
+    assert!((peak_n - worst.2).abs() <= 1e-9 * worst.2, "{peak_n} N vs {} N", worst.2);
+    assert!((peak_at - worst.3).abs() <= 1e-9, "{peak_at} s vs {} s", worst.3);
+    let near: Vec<f64> = curve.times_secs.iter().copied().filter(|t| (t - peak_at).abs() <= 1e-3).collect();
+    assert!(near.len() >= 15, "step resolution around the peak: {near:?}");
+    assert!(near.windows(2).all(|w| (w[1] - w[0] - dt).abs() < 1e-9), "{near:?}");
+    h.run();
+    assert!(h.query_by_label("Overlap").is_some() && h.query_by_label("Impulse").is_some());
+
+    // One step, then one frame, then back: the cursor moves by exactly that.
+    click_button(&mut h, "Show the peak");
+    let at = h.state().run_view().cursor_secs;
+    click_button(&mut h, "step ▶");
+    assert!((h.state().run_view().cursor_secs - (at + dt)).abs() < 1e-12);
+    click_button(&mut h, "◀ step");
+    assert!((h.state().run_view().cursor_secs - at).abs() < 1e-12);
+    click_button(&mut h, "frame ▶");
+    assert!((h.state().run_view().cursor_secs - (at + frame)).abs() < 1e-12);
+    click_button(&mut h, "◀ frame");
+    assert!((h.state().run_view().cursor_secs - at).abs() < 1e-12);
+    // The normal force at the peak row is shown.
+    let i = curve.row_at(at).unwrap();
+    assert!(
+        h.query_by_label(&format!("{:.0} N", curve.normal_n[i])).is_some(),
+        "the normal force at the cursor, {:.0} N",
+        curve.normal_n[i]
+    );
+
+    // Playback from 1× down to 0.01×.
+    h.get_by_label("1×").click();
+    h.run();
+    h.get_by_label("0.01×").click();
+    h.run();
+    assert_eq!(h.state().run_view().playback_speed, 0.01);
+}
+
 // --- Plan, plot, slider, history and preview ---
 
 /// Which of the history list's `entries` is shown as the current one.

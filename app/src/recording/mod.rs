@@ -11,9 +11,14 @@
 //! own threads encode them. A live viewer that cannot be reached never stops
 //! or stalls a run: [`RerunSink::new`] fails with [`ViewerUnavailable`], which
 //! a caller reports (with [`viewer_install_hint`]) before running without it.
+//!
+//! Read back: [`ContactCurve`] gives one contact episode's series of a saved
+//! recording (the editor's contact inspector), and [`open_viewer`] opens a
+//! viewer of its own on one, focused on a collision (`quakesway view`).
 
 mod arrow_columns;
 mod blueprint;
+mod contact_curve;
 mod contact_episodes;
 mod entity_paths;
 mod fan_out_sink;
@@ -36,6 +41,7 @@ mod viewer_unavailable;
 mod worker_message;
 
 pub use blueprint::default_blueprint;
+pub use contact_curve::ContactCurve;
 pub use entity_paths::EntityPaths;
 pub use fan_out_sink::FanOutSink;
 pub use recording_options::RecordingOptions;

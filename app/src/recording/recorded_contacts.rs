@@ -38,23 +38,7 @@ pub(crate) struct RecordedEpisode {
 impl RecordedContacts {
     /// Reads the recording at `path`.
     pub fn read(path: &Path) -> anyhow::Result<Self> {
-        let file = std::fs::File::open(path).with_context(|| format!("cannot open {}", path.display()))?;
-        let decoder = DecoderApp::decode_eager(std::io::BufReader::new(file))
-            .with_context(|| format!("{} is not a Rerun recording", path.display()))?;
-        let mut messages = Vec::new();
-        let mut chunks = Vec::new();
-        for msg in decoder {
-            let msg = msg.with_context(|| format!("{} is damaged", path.display()))?;
-            if msg.store_id().kind() == StoreKind::Blueprint || matches!(msg, LogMsg::BlueprintActivationCommand(_)) {
-                continue;
-            }
-            if let LogMsg::ArrowMsg(_, arrow) = &msg {
-                chunks.push(
-                    Chunk::from_arrow_msg(arrow).with_context(|| format!("{} holds a damaged chunk", path.display()))?,
-                );
-            }
-            messages.push(msg);
-        }
+        let (messages, chunks) = decode(path)?;
         let mut operators = Vec::new();
         let mut force: Vec<(String, Vec<(i64, f64)>)> = Vec::new();
         let mut origins: Vec<(String, Vec<(i64, [f32; 3])>)> = Vec::new();
@@ -123,7 +107,28 @@ impl RecordedContacts {
     }
 }
 
-fn component(chunk: &Chunk, name: &str) -> Option<rerun::ComponentIdentifier> {
+/// The messages of the recording store of the `.rrd` at `path` (its
+/// blueprint left out), in file order, and their data chunks.
+pub(crate) fn decode(path: &Path) -> anyhow::Result<(Vec<LogMsg>, Vec<Chunk>)> {
+    let file = std::fs::File::open(path).with_context(|| format!("cannot open {}", path.display()))?;
+    let decoder = DecoderApp::decode_eager(std::io::BufReader::new(file))
+        .with_context(|| format!("{} is not a Rerun recording", path.display()))?;
+    let mut messages = Vec::new();
+    let mut chunks = Vec::new();
+    for msg in decoder {
+        let msg = msg.with_context(|| format!("{} is damaged", path.display()))?;
+        if msg.store_id().kind() == StoreKind::Blueprint || matches!(msg, LogMsg::BlueprintActivationCommand(_)) {
+            continue;
+        }
+        if let LogMsg::ArrowMsg(_, arrow) = &msg {
+            chunks.push(Chunk::from_arrow_msg(arrow).with_context(|| format!("{} holds a damaged chunk", path.display()))?);
+        }
+        messages.push(msg);
+    }
+    Ok((messages, chunks))
+}
+
+pub(crate) fn component(chunk: &Chunk, name: &str) -> Option<rerun::ComponentIdentifier> {
     chunk
         .component_descriptors()
         .find(|d| d.component.as_str() == name)

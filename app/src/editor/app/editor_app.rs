@@ -8,7 +8,7 @@ use crate::editor::document::{ClipItem, Document, History, LiveCheck, Selection}
 use crate::editor::files::{DocumentFiles, EditorSettings, FileDialog};
 use crate::editor::motion::MotionPreview;
 use crate::editor::plan::{PlacementPreview, PlanCamera, PlanDrag, Tool};
-use crate::editor::results::ContactTable;
+use crate::editor::results::{ContactTable, CurveLoader, CurveState};
 use crate::editor::run::RunView;
 
 /// How the editor starts.
@@ -44,6 +44,8 @@ pub struct EditorApp {
     pub(crate) run: RunView,
     /// The Results tab's contacts table: sort, filters, selection.
     pub(crate) contacts: ContactTable,
+    /// The selected contact's curve, read from the run's recording.
+    pub(crate) contact_curve: CurveLoader,
     /// Whether a completed run copies its files to `out_dir`.
     pub(crate) write_outputs: bool,
     /// The folder a completed run writes to.
@@ -102,6 +104,7 @@ impl EditorApp {
             motion: MotionPreview::default(),
             run: RunView::default(),
             contacts: ContactTable::default(),
+            contact_curve: CurveLoader::default(),
             write_outputs: true,
             out_dir: String::new(),
             tab: SideTab::Properties,
@@ -162,6 +165,11 @@ impl EditorApp {
     /// The Results tab's contacts table.
     pub fn contact_table(&self) -> &ContactTable {
         &self.contacts
+    }
+
+    /// The selected contact's curve, as far as it has been read.
+    pub fn contact_curve(&mut self) -> &CurveState {
+        self.contact_curve.poll()
     }
 
     /// The live checks of the document.

@@ -60,7 +60,7 @@ pub fn contact_inspector_ui(
                 ui,
                 "Closing speed",
                 episode.closing_speed_m_s.map_or_else(
-                    || "not in the summary (it keeps only first floor impacts)".to_owned(),
+                    || "in the curve below, from the recording".to_owned(),
                     |v| format!("{v:.2} m/s"),
                 ),
             );

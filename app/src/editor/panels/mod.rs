@@ -1,5 +1,6 @@
 //! The panels around the plan view: menus, tools and palette, properties, ground motion, run, results (operators, contacts and their inspector, injury findings), issues and the status bar.
 
+mod contact_curve_ui;
 mod contact_inspector;
 mod contacts_table;
 mod fields;

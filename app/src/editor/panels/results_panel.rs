@@ -1,11 +1,12 @@
 use egui::{RichText, Ui};
 
+use super::contact_curve_ui::contact_curve_ui;
 use super::contact_inspector::{InspectorAction, contact_inspector_ui};
 use super::contacts_table::contacts_table_ui;
 use super::findings_list::findings_list_ui;
 use super::operator_results::operator_results_ui;
 use crate::editor::EditorApp;
-use crate::recording::ViewFocus;
+use crate::recording::{ContactCurve, ViewFocus};
 
 /// Per-operator results, the contacts of the last run with the selected
 /// one's details, and the injury findings; choosing a contact or a finding
@@ -34,6 +35,14 @@ pub fn results_panel_ui(ui: &mut Ui, app: &mut EditorApp) {
         jump = app.contacts.selected().map(|e| e.focus_secs());
     }
     let mut open_in_rerun = None;
+    match (app.contacts.selected(), result.rrd_path()) {
+        (Some(e), Some(rrd)) => app.contact_curve.want(
+            &rrd,
+            &ContactCurve::episode_base(&e.operator, e.particle, &e.other),
+            e.started_secs,
+        ),
+        _ => app.contact_curve.clear(),
+    }
     if let Some(episode) = app.contacts.selected() {
         ui.separator();
         match contact_inspector_ui(ui, episode, summary, result.has_rrd) {
@@ -45,6 +54,16 @@ pub fn results_panel_ui(ui: &mut Ui, app: &mut EditorApp) {
                 });
             }
             None => {}
+        }
+        let spec = &result.scenario.scenario;
+        if let Some(secs) = contact_curve_ui(
+            ui,
+            app.contact_curve.poll(),
+            app.run.cursor_secs,
+            spec.dt_secs,
+            1.0 / spec.output_rate_hz,
+        ) {
+            jump = Some(secs);
         }
     }
     ui.separator();

@@ -53,9 +53,10 @@ pub fn status_bar_ui(ui: &mut Ui, app: &mut EditorApp) {
             if ui.button("▶").on_hover_text("Next frame").clicked() {
                 app.run.cursor_secs = (app.run.cursor_secs + step).min(end);
             }
+            playback_speed_ui(ui, &mut app.run.playback_speed);
             if app.run.playing {
                 let dt = f64::from(ui.input(|i| i.stable_dt));
-                app.run.cursor_secs += dt;
+                app.run.cursor_secs += dt * app.run.playback_speed;
                 if app.run.cursor_secs >= end {
                     app.run.cursor_secs = end;
                     app.run.playing = false;
@@ -71,6 +72,28 @@ pub fn status_bar_ui(ui: &mut Ui, app: &mut EditorApp) {
     });
 }
 
+/// The playback speeds offered, simulated seconds per second: down to
+/// 0.01×, at which a 5 ms impact lasts half a second on screen.
+pub const PLAYBACK_SPEEDS: [f64; 7] = [1.0, 0.5, 0.25, 0.1, 0.05, 0.02, 0.01];
+
+fn speed_text(speed: f64) -> String {
+    format!("{speed}×")
+}
+
+/// The playback speed, chosen from [`PLAYBACK_SPEEDS`].
+fn playback_speed_ui(ui: &mut Ui, speed: &mut f64) {
+    egui::ComboBox::from_id_salt("playback speed")
+        .selected_text(speed_text(*speed))
+        .width(64.0)
+        .show_ui(ui, |ui| {
+            for s in PLAYBACK_SPEEDS {
+                ui.selectable_value(speed, s, speed_text(s));
+            }
+        })
+        .response
+        .on_hover_text("playback speed: simulated seconds per second");
+}
+
 /// The time slider's rail never gets narrower than this, points: a 120 s
 /// run is still scrubbed in steps of well under a second.
 pub const MIN_TIME_SLIDER_POINTS: f32 = 200.0;
@@ -83,7 +106,7 @@ pub fn time_slider_width(available_points: f32, reserved_points: f32) -> f32 {
 }
 
 /// Room for what follows the slider's rail on the status bar, points: its
-/// value box, the frame and play buttons, the "show run" box, the issue
+/// value box, the frame and play buttons, the playback speed, the "show run" box, the issue
 /// count and a short start of the tool hint.
 fn trailing_points(ui: &Ui, issues_text: &str) -> f32 {
     let font = egui::TextStyle::Body.resolve(ui.style());
@@ -98,9 +121,10 @@ fn trailing_points(ui: &Ui, issues_text: &str) -> f32 {
     let value_box = text("120.00 s") + 2.0 * spacing.button_padding.x;
     let controls = button("◀") + button("Stop") + button("▶");
     let checkbox = spacing.icon_width + spacing.icon_spacing + text("show run");
+    let speed = 64.0 + spacing.icon_width + 2.0 * spacing.button_padding.x;
     let separators = 2.0 * (spacing.item_spacing.x + 6.0);
     let hint = 160.0;
-    value_box + controls + checkbox + text(issues_text) + separators + hint + 9.0 * spacing.item_spacing.x
+    value_box + controls + speed + checkbox + text(issues_text) + separators + hint + 9.0 * spacing.item_spacing.x
 }
 
 #[cfg(test)]

@@ -55,6 +55,9 @@ pub struct RunView {
     pub show_run: bool,
     /// Whether the cursor advances by itself.
     pub playing: bool,
+    /// Simulated seconds per wall second while playing: 0.01 to 1, so that
+    /// a contact of a few milliseconds can be watched.
+    pub playback_speed: f64,
     /// The scratch folder of the current run, removed unless it completes.
     pub scratch_dir: Option<PathBuf>,
     /// Snapshots received in this run.
@@ -81,6 +84,7 @@ impl Default for RunView {
             cursor_secs: 0.0,
             show_run: true,
             playing: false,
+            playback_speed: 1.0,
             scratch_dir: None,
             snapshots: 0,
             last_snapshot_at: None,
