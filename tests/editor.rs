@@ -927,9 +927,18 @@ fn the_inspector_shows_the_contact_curve_at_step_resolution_and_steps_the_cursor
         .map(|(t, (n, f))| (*t, n.hypot(*f)))
         .max_by(|a, b| a.1.total_cmp(&b.1))
         .unwrap();
-    assert!((peak_n - worst.2).abs() <= 1e-9 * worst.2, "{peak_n} N vs {} N", worst.2);
+    assert!(
+        (peak_n - worst.2).abs() <= 1e-9 * worst.2,
+        "{peak_n} N vs {} N",
+        worst.2
+    );
     assert!((peak_at - worst.3).abs() <= 1e-9, "{peak_at} s vs {} s", worst.3);
-    let near: Vec<f64> = curve.times_secs.iter().copied().filter(|t| (t - peak_at).abs() <= 1e-3).collect();
+    let near: Vec<f64> = curve
+        .times_secs
+        .iter()
+        .copied()
+        .filter(|t| (t - peak_at).abs() <= 1e-3)
+        .collect();
     assert!(near.len() >= 15, "step resolution around the peak: {near:?}");
     assert!(near.windows(2).all(|w| (w[1] - w[0] - dt).abs() < 1e-9), "{near:?}");
     h.run();

@@ -2,9 +2,9 @@
 //! a recording read back with the SDK's own decoder is true to the
 //! simulation, files are atomic, and a missing viewer never stops a run.
 
-mod support;
 #[path = "recording/collisions.rs"]
 mod collisions;
+mod support;
 
 use std::net::TcpListener;
 use std::path::Path;
@@ -186,7 +186,10 @@ fn a_recording_of_case_a_is_true_to_the_simulation() {
         assert_eq!(&s.1[3..6], hip, "the trunk starts at the hip");
         let dist = |a: &[f32], b: &[f32]| a.iter().zip(b).map(|(x, y)| (x - y).powi(2)).sum::<f32>().sqrt();
         assert!((l.1[0] as f32 - dist(foot, hip)).abs() < 1e-5, "leg length");
-        assert!((l.1[1] as f32 - (dist(hip, head) - 0.09)).abs() < 1e-4, "trunk to the neck");
+        assert!(
+            (l.1[1] as f32 - (dist(hip, head) - 0.09)).abs() < 1e-4,
+            "trunk to the neck"
+        );
     }
     let mut times: Vec<i64> = centres.iter().map(|(t, _)| *t).collect();
     times.dedup();
@@ -224,7 +227,10 @@ fn a_recording_of_case_a_is_true_to_the_simulation() {
         assert_eq!(row_times.len(), rows.len(), "model-1 {name}: one row per instant");
         let nonzero = |v: &[f64]| v.iter().any(|x| *x != 0.0);
         if let Some(first) = rows.first() {
-            assert!(!nonzero(&first.1), "model-1 {name}: starts with the zero before its first contact");
+            assert!(
+                !nonzero(&first.1),
+                "model-1 {name}: starts with the zero before its first contact"
+            );
         }
         for w in rows.windows(2) {
             let (before, after) = (&w[0], &w[1]);

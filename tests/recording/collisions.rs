@@ -64,7 +64,7 @@ fn episodes(rec: &RecordingReader) -> Vec<(String, Vec<(i64, Vec<f64>)>)> {
     let prefix = format!("/{}/", EntityPaths::CONTACTS);
     rec.entity_paths()
         .into_iter()
-        .filter_map(|p| p.strip_prefix(&prefix).map(str::to_owned))
+        .filter_map(|p| p.strip_prefix(&prefix).map(unescaped))
         .map(|name| {
             let force = EntityPaths::contact_series("force", &name).to_string();
             let rows = rec.rows_f64(&force, "Scalars:scalars");
@@ -73,12 +73,20 @@ fn episodes(rec: &RecordingReader) -> Vec<(String, Vec<(i64, Vec<f64>)>)> {
         .collect()
 }
 
+/// An entity path part as written, without the backslashes Rerun puts
+/// before characters such as the space in "reactor operator".
+fn unescaped(part: &str) -> String {
+    let mut out = String::with_capacity(part.len());
+    let mut chars = part.chars();
+    while let Some(c) = chars.next() {
+        out.push(if c == '\\' { chars.next().unwrap_or(c) } else { c });
+    }
+    out
+}
+
 /// The episode of `ended`: its name is the parties', perhaps with `_2`,
 /// `_3`, and its first row is when the contact began.
-fn episode_of<'a>(
-    ended: &Ended,
-    episodes: &'a [(String, Vec<(i64, Vec<f64>)>)],
-) -> &'a (String, Vec<(i64, Vec<f64>)>) {
+fn episode_of<'a>(ended: &Ended, episodes: &'a [(String, Vec<(i64, Vec<f64>)>)]) -> &'a (String, Vec<(i64, Vec<f64>)>) {
     episodes
         .iter()
         .filter(|(name, _)| {
@@ -145,7 +153,11 @@ fn every_contact_of_case_a_is_an_entity_with_its_peak_at_step_resolution_and_a_p
             "{name}: recorded peak {peak_n} N, the run's {} N",
             e.peak_force_n
         );
-        assert!((peak_ns - e.peak_ns).abs() <= 1, "{name}: peak at {peak_ns} ns, the run's at {} ns", e.peak_ns);
+        assert!(
+            (peak_ns - e.peak_ns).abs() <= 1,
+            "{name}: peak at {peak_ns} ns, the run's at {} ns",
+            e.peak_ns
+        );
         let around: Vec<i64> = rows
             .iter()
             .map(|(t, _)| *t)
@@ -162,15 +174,29 @@ fn every_contact_of_case_a_is_an_entity_with_its_peak_at_step_resolution_and_a_p
         // A zero row where it ended.
         let (last_ns, last) = rows.last().unwrap();
         assert_eq!(last, &vec![0.0, 0.0], "{name} ends at zero");
-        assert!((last_ns - e.ended_ns).abs() <= 1, "{name} ended at {} ns, its last row is at {last_ns} ns", e.ended_ns);
+        assert!(
+            (last_ns - e.ended_ns).abs() <= 1,
+            "{name} ended at {} ns, its last row is at {last_ns} ns",
+            e.ended_ns
+        );
         // The other series of the episode, at the same rows.
         for leaf in ["overlap", "closing_speed", "impulse"] {
             let series = EntityPaths::contact_series(leaf, name).to_string();
-            let times: Vec<i64> = rec.rows_f64(&series, "Scalars:scalars").iter().map(|(t, _)| *t).collect();
+            let times: Vec<i64> = rec
+                .rows_f64(&series, "Scalars:scalars")
+                .iter()
+                .map(|(t, _)| *t)
+                .collect();
             assert_eq!(times, rows.iter().map(|(t, _)| *t).collect::<Vec<_>>(), "{series}");
         }
-        let impulse = rec.rows_f64(&EntityPaths::contact_series("impulse", name).to_string(), "Scalars:scalars");
-        assert!(impulse.windows(2).all(|w| w[1].1[0] >= w[0].1[0]), "{name}: the impulse only grows");
+        let impulse = rec.rows_f64(
+            &EntityPaths::contact_series("impulse", name).to_string(),
+            "Scalars:scalars",
+        );
+        assert!(
+            impulse.windows(2).all(|w| w[1].1[0] >= w[0].1[0]),
+            "{name}: the impulse only grows"
+        );
 
         // The pre-roll: the 20 ms before it began, at step resolution, for
         // each operator in it.
@@ -184,16 +210,26 @@ fn every_contact_of_case_a_is_an_entity_with_its_peak_at_step_resolution_and_a_p
                     .filter(|t| (e.started_ns - 20_000_000..=e.started_ns).contains(t))
                     .collect();
                 assert!(
-                    before.first().is_some_and(|t| *t <= e.started_ns - 20_000_000 + coarse_ns),
+                    before
+                        .first()
+                        .is_some_and(|t| *t <= e.started_ns - 20_000_000 + coarse_ns),
                     "{name}: {op}'s pre-roll starts 20 ms before: {before:?}"
                 );
                 for w in before.windows(2) {
-                    assert!(w[1] - w[0] <= coarse_ns + 1, "{name}: {op}'s pre-roll has a gap: {before:?}");
+                    assert!(
+                        w[1] - w[0] <= coarse_ns + 1,
+                        "{name}: {op}'s pre-roll has a gap: {before:?}"
+                    );
                 }
             }
         }
     }
-    let started = summary["events"].as_array().unwrap().iter().filter(|e| e["kind"] == "contact-started").count();
+    let started = summary["events"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter(|e| e["kind"] == "contact-started")
+        .count();
     assert_eq!(episodes.len(), started, "one episode per contact started");
 
     // Arrows: capped, labelled with the pair and the force; a pair of
@@ -214,7 +250,9 @@ fn every_contact_of_case_a_is_an_entity_with_its_peak_at_step_resolution_and_a_p
         }
         let labels = rec.rows_text(&entity, "Arrows3D:labels");
         assert!(
-            labels.iter().any(|(_, l)| l.first().is_some_and(|l| l.contains(" ↔ ") && l.ends_with(" kN"))),
+            labels
+                .iter()
+                .any(|(_, l)| l.first().is_some_and(|l| l.contains(" ↔ ") && l.ends_with(" kN"))),
             "{entity}: {labels:?}"
         );
     }
@@ -232,7 +270,8 @@ fn every_contact_of_case_a_is_an_entity_with_its_peak_at_step_resolution_and_a_p
         );
     }
     assert!(
-        rec.rows_f64("/series/model-1/floor_impact/head", "Scalars:scalars").is_empty(),
+        rec.rows_f64("/series/model-1/floor_impact/head", "Scalars:scalars")
+            .is_empty(),
         "nobody falls in Case A: no floor impact rows"
     );
 }
@@ -263,7 +302,13 @@ fn the_console_impact_is_small_and_view_worst_opens_it_at_its_peak() {
 
     // `view --worst --save`: the copy a viewer would get.
     let copy = dir.path().join("worst.rrd");
-    let o = quakesway(&["view", rrd.to_str().unwrap(), "--worst", "--save", copy.to_str().unwrap()]);
+    let o = quakesway(&[
+        "view",
+        rrd.to_str().unwrap(),
+        "--worst",
+        "--save",
+        copy.to_str().unwrap(),
+    ]);
     assert!(o.status.success(), "{}", stderr(&o));
     let said = stderr(&o);
     let secs: f64 = said
@@ -283,8 +328,14 @@ fn the_console_impact_is_small_and_view_worst_opens_it_at_its_peak() {
     let times = focused.data_times();
     assert!(!times.is_empty());
     let (first, last) = (times.iter().min().unwrap(), times.iter().max().unwrap());
-    assert!(*first >= worst.peak_ns - 250_000_000 - 1_000_000, "the copy starts at {first} ns");
-    assert!(*last <= worst.peak_ns + 1_500_000_000 + 1_000_000, "the copy ends at {last} ns");
+    assert!(
+        *first >= worst.peak_ns - 250_000_000 - 1_000_000,
+        "the copy starts at {first} ns"
+    );
+    assert!(
+        *last <= worst.peak_ns + 1_500_000_000 + 1_000_000,
+        "the copy ends at {last} ns"
+    );
     // A blueprint of its own: the time panel loops slowly over the half
     // second around the peak, and a second 3D view follows the operator.
     assert_eq!(focused.blueprint_activations, 1);
@@ -298,11 +349,16 @@ fn the_console_impact_is_small_and_view_worst_opens_it_at_its_peak() {
         worst.peak_ns
     );
     let speed = focused.blueprint_f64("TimePanelBlueprint:playback_speed");
-    assert!(speed.iter().all(|s| (0.01..=1.0).contains(s)) && !speed.is_empty(), "{speed:?}");
+    assert!(
+        speed.iter().all(|s| (0.01..=1.0).contains(s)) && !speed.is_empty(),
+        "{speed:?}"
+    );
     let tracked = focused.blueprint_texts("EyeControls3D:tracking_entity");
     let body = EntityPaths::operator(&worst.operator, "body").to_string();
     assert!(
-        tracked.iter().any(|t| t.trim_start_matches('/') == body.trim_start_matches('/')),
+        tracked
+            .iter()
+            .any(|t| t.trim_start_matches('/') == body.trim_start_matches('/')),
         "follows {body}: {tracked:?}"
     );
     // The recording itself is as it was.
@@ -336,7 +392,10 @@ fn view_names_what_is_wrong_with_its_input() {
     let copy = dir.path().join("copy.rrd");
     for (args, says) in [
         (vec!["--at=-1"], "--at must be a time of 0 s or later"),
-        (vec!["--at", "0.2", "--operator", "nobody"], "no operator named \"nobody\"; it has solo"),
+        (
+            vec!["--at", "0.2", "--operator", "nobody"],
+            "no operator named \"nobody\"; it has solo",
+        ),
         (vec![], "--save writes a focused copy"),
     ] {
         let mut all = vec!["view", rrd.to_str().unwrap()];
@@ -347,7 +406,14 @@ fn view_names_what_is_wrong_with_its_input() {
         assert!(stderr(&o).contains(says), "{all:?}: {}", stderr(&o));
         assert!(!copy.exists(), "{all:?} wrote nothing");
     }
-    let o = quakesway(&["view", rrd.to_str().unwrap(), "--at", "0.2", "--save", rrd.to_str().unwrap()]);
+    let o = quakesway(&[
+        "view",
+        rrd.to_str().unwrap(),
+        "--at",
+        "0.2",
+        "--save",
+        rrd.to_str().unwrap(),
+    ]);
     assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
     assert!(stderr(&o).contains("that is the recording itself"), "{}", stderr(&o));
 }

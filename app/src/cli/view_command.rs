@@ -56,7 +56,9 @@ pub fn run(args: &ViewArgs) -> anyhow::Result<()> {
         eprintln!(
             "opening at {:.4} s{}",
             f.secs,
-            f.operator.as_ref().map_or(String::new(), |o| format!(", following {o}"))
+            f.operator
+                .as_ref()
+                .map_or(String::new(), |o| format!(", following {o}"))
         );
     }
     match &args.save {
@@ -77,9 +79,8 @@ pub fn run(args: &ViewArgs) -> anyhow::Result<()> {
             eprintln!("wrote {}", out.display());
         }
         None => {
-            let shown = open_viewer(&args.rrd, focus.as_ref()).map_err(|e| {
-                anyhow::anyhow!("{e:#}; {}", crate::recording::viewer_install_hint())
-            })?;
+            let shown = open_viewer(&args.rrd, focus.as_ref())
+                .map_err(|e| anyhow::anyhow!("{e:#}; {}", crate::recording::viewer_install_hint()))?;
             eprintln!("started a new Rerun viewer on {}", shown.display());
         }
     }

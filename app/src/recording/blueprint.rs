@@ -1,15 +1,15 @@
 use anyhow::Context as _;
 use quakesway_sim::operator::ParticleKind;
+use rerun::blueprint::components::{LoopMode, PlayState};
 use rerun::blueprint::{
     Blueprint, BlueprintActivation, ContainerLike, Horizontal, Spatial3DView, Tabs, TextDocumentView, TextLogView,
     TimePanel, TimeSeriesView, Vertical,
 };
+use rerun::components::AggregationPolicy;
+use rerun::external::re_log_types::TimeInt;
 use rerun::external::re_log_types::{BlueprintActivationCommand, LogMsg, StoreKind};
 use rerun::external::re_sdk_types::blueprint::archetypes::{EyeControls3D, TimeAxis};
 use rerun::external::re_sdk_types::blueprint::components::TimeRange;
-use rerun::blueprint::components::{LoopMode, PlayState};
-use rerun::components::AggregationPolicy;
-use rerun::external::re_log_types::TimeInt;
 use rerun::{EntityPath, RecordingStream, RecordingStreamBuilder, SeriesLines};
 
 use super::{EntityPaths, TIMELINE};
@@ -233,12 +233,15 @@ fn layout(operators: &[String], focus: Option<&Focus>) -> (Blueprint, Vec<Entity
         )
     }))
     .with_name("Contact force");
-    let contacts = Tabs::new([
-        ("force", "Contacts: normal and tangential force (N)"),
-        ("overlap", "Contacts: overlap (mm)"),
-        ("closing_speed", "Contacts: closing speed (m/s)"),
-        ("impulse", "Contacts: normal impulse (N·s)"),
-    ].map(|(leaf, title)| plot(TimeSeriesView::new(title).with_origin(EntityPaths::contact_series_of_all(leaf)))))
+    let contacts = Tabs::new(
+        [
+            ("force", "Contacts: normal and tangential force (N)"),
+            ("overlap", "Contacts: overlap (mm)"),
+            ("closing_speed", "Contacts: closing speed (m/s)"),
+            ("impulse", "Contacts: normal impulse (N·s)"),
+        ]
+        .map(|(leaf, title)| plot(TimeSeriesView::new(title).with_origin(EntityPaths::contact_series_of_all(leaf)))),
+    )
     .with_name("Contacts");
     let forces = Tabs::new([ContainerLike::from(forces), ContainerLike::from(contacts)]).with_name("Forces");
     let posture = Tabs::new(operators.iter().map(|name| {

@@ -60,15 +60,26 @@ impl ContactCurve {
             if chunk.is_static() {
                 continue;
             }
-            let parts: Vec<String> = chunk.entity_path().iter().map(|p| p.unescaped_str().to_owned()).collect();
-            let [series, contacts, leaf, name] = parts.as_slice() else { continue };
+            let parts: Vec<String> = chunk
+                .entity_path()
+                .iter()
+                .map(|p| p.unescaped_str().to_owned())
+                .collect();
+            let [series, contacts, leaf, name] = parts.as_slice() else {
+                continue;
+            };
             if series != "series" || contacts != "contacts" || !is_of_base(name) {
                 continue;
             }
-            let Some(k) = ["force", "overlap", "closing_speed", "impulse"].iter().position(|l| l == leaf) else {
+            let Some(k) = ["force", "overlap", "closing_speed", "impulse"]
+                .iter()
+                .position(|l| l == leaf)
+            else {
                 continue;
             };
-            let Some(id) = component(chunk, "Scalars:scalars") else { continue };
+            let Some(id) = component(chunk, "Scalars:scalars") else {
+                continue;
+            };
             let i = match found.iter().position(|(n, _)| n == name) {
                 Some(i) => i,
                 None => {
@@ -81,10 +92,17 @@ impl ContactCurve {
             found[i].1[k].extend(times.zip(values));
         }
         let started_ns = (started_secs * 1e9).round() as i64;
-        let Some((episode, mut rows)) = found
-            .into_iter()
-            .filter(|(_, rows)| !rows[0].is_empty())
-            .min_by_key(|(_, rows)| rows[0].iter().map(|(t, _)| (t - started_ns).abs()).min().unwrap_or(i64::MAX))
+        let Some((episode, mut rows)) =
+            found
+                .into_iter()
+                .filter(|(_, rows)| !rows[0].is_empty())
+                .min_by_key(|(_, rows)| {
+                    rows[0]
+                        .iter()
+                        .map(|(t, _)| (t - started_ns).abs())
+                        .min()
+                        .unwrap_or(i64::MAX)
+                })
         else {
             return Ok(None);
         };

@@ -102,12 +102,7 @@ impl ContactEpisodes {
                 }
             }
             // Those not seen in this frame have ended.
-            let ended: Vec<ContactKey> = self
-                .open
-                .keys()
-                .filter(|k| !self.seen.contains(k))
-                .copied()
-                .collect();
+            let ended: Vec<ContactKey> = self.open.keys().filter(|k| !self.seen.contains(k)).copied().collect();
             for key in ended {
                 if let Some(mut e) = self.open.remove(&key) {
                     e.end(secs);
@@ -243,7 +238,8 @@ impl Episode {
         if output || self.labelled_n.is_none_or(|l| (magnitude_n - l).abs() > 0.05 * l) {
             self.labelled_n = Some(magnitude_n);
             self.label_at.push(secs);
-            self.labels.push(format!("{} {:.1} kN", self.label, magnitude_n / 1000.0));
+            self.labels
+                .push(format!("{} {:.1} kN", self.label, magnitude_n / 1000.0));
             if pair {
                 self.labels.push(String::new());
             }

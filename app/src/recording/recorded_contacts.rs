@@ -44,7 +44,11 @@ impl RecordedContacts {
         let mut origins: Vec<(String, Vec<(i64, [f32; 3])>)> = Vec::new();
         let timeline = rerun::TimelineName::from(TIMELINE);
         for chunk in &chunks {
-            let parts: Vec<String> = chunk.entity_path().iter().map(|p| p.unescaped_str().to_owned()).collect();
+            let parts: Vec<String> = chunk
+                .entity_path()
+                .iter()
+                .map(|p| p.unescaped_str().to_owned())
+                .collect();
             let parts: Vec<&str> = parts.iter().map(String::as_str).collect();
             match parts.as_slice() {
                 ["world", "room", "operators", name, "body"] => {
@@ -53,13 +57,19 @@ impl RecordedContacts {
                     }
                 }
                 ["series", "contacts", "force", episode] if !chunk.is_static() => {
-                    let Some(id) = component(chunk, "Scalars:scalars") else { continue };
+                    let Some(id) = component(chunk, "Scalars:scalars") else {
+                        continue;
+                    };
                     let times = chunk.iter_component_indices(timeline, id).map(|(t, _)| t.as_i64());
-                    let magnitude = chunk.iter_slices::<f64>(id).map(|v| v.iter().map(|f| f * f).sum::<f64>().sqrt());
+                    let magnitude = chunk
+                        .iter_slices::<f64>(id)
+                        .map(|v| v.iter().map(|f| f * f).sum::<f64>().sqrt());
                     entry(&mut force, episode).extend(times.zip(magnitude));
                 }
                 ["world", "room", "contacts", episode] if !chunk.is_static() => {
-                    let Some(id) = component(chunk, "Arrows3D:origins") else { continue };
+                    let Some(id) = component(chunk, "Arrows3D:origins") else {
+                        continue;
+                    };
                     let times = chunk.iter_component_indices(timeline, id).map(|(t, _)| t.as_i64());
                     let first = chunk.iter_slices::<[f32; 3]>(id).map(|v| v.first().copied());
                     entry(&mut origins, episode).extend(times.zip(first).filter_map(|(t, p)| Some((t, p?))));
@@ -95,7 +105,9 @@ impl RecordedContacts {
 
     /// The episode with the largest peak force, if any.
     pub fn worst(&self) -> Option<&RecordedEpisode> {
-        self.episodes.iter().max_by(|a, b| a.peak_force_n.total_cmp(&b.peak_force_n))
+        self.episodes
+            .iter()
+            .max_by(|a, b| a.peak_force_n.total_cmp(&b.peak_force_n))
     }
 
     /// The episode of `operator` (any, without one) nearest in time to `secs`.
@@ -121,7 +133,9 @@ pub(crate) fn decode(path: &Path) -> anyhow::Result<(Vec<LogMsg>, Vec<Chunk>)> {
             continue;
         }
         if let LogMsg::ArrowMsg(_, arrow) = &msg {
-            chunks.push(Chunk::from_arrow_msg(arrow).with_context(|| format!("{} holds a damaged chunk", path.display()))?);
+            chunks.push(
+                Chunk::from_arrow_msg(arrow).with_context(|| format!("{} holds a damaged chunk", path.display()))?,
+            );
         }
         messages.push(msg);
     }

@@ -12,8 +12,8 @@ use rerun::{
 };
 
 use super::arrow_columns::ArrowColumns;
-use super::contact_episodes::ContactEpisodes;
 use super::blueprint::send_default_blueprint;
+use super::contact_episodes::ContactEpisodes;
 use super::frame_block::FrameBlock;
 use super::operator_track::OperatorTrack;
 use super::palette::{Palette, color};
@@ -420,7 +420,6 @@ fn cop_displacement_body(o: &OperatorFrame) -> [f64; 2] {
     let forward = DVec2::from_angle(o.heading_rad);
     [e.dot(forward), e.dot(forward.perp())]
 }
-
 
 /// The findings' log level by the operator's severity.
 fn severity_level(severity: Severity) -> &'static str {

@@ -395,7 +395,8 @@ impl FrameSink for RerunSink {
 
     fn end(&mut self, summary: &Summary) {
         let block = &mut self.block;
-        self.triage.flush(|f, operators, lively| block.push(f, operators, lively));
+        self.triage
+            .flush(|f, operators, lively| block.push(f, operators, lively));
         self.send_block();
         self.send(WorkerMessage::End(Box::new(summary.clone())));
     }

@@ -159,13 +159,18 @@ impl StaticScene {
         }
         // Legs and trunk as cylinders of their mass and length at the
         // body's density (the legs as one capsule for both), and the head.
-        let radius = |mass_kg: f64, length_m: f64| (mass_kg / (BODY_DENSITY_KG_M3 * std::f64::consts::PI * length_m)).sqrt() as f32;
+        let radius = |mass_kg: f64, length_m: f64| {
+            (mass_kg / (BODY_DENSITY_KG_M3 * std::f64::consts::PI * length_m)).sqrt() as f32
+        };
         let b = &op.body;
         let body = EntityPaths::operator(name, "body");
         rec.log_static(
             body.clone(),
             &Capsules3D::update_fields()
-                .with_radii([radius(b.leg_mass_kg, b.leg_length_m), radius(b.trunk_mass_kg, b.trunk_length_m)])
+                .with_radii([
+                    radius(b.leg_mass_kg, b.leg_length_m),
+                    radius(b.trunk_mass_kg, b.trunk_length_m),
+                ])
                 .with_fill_mode(FillMode::Solid),
         )?;
         let head = b.head_radius_m as f32;

@@ -58,6 +58,9 @@ struct Held {
     operators: Vec<usize>,
     /// Whether it has a lively contact.
     has_lively: bool,
+    /// Whether a contact of the step before is gone in it: the step is kept
+    /// so that the episode's last row is where the run says it ended.
+    has_end: bool,
 }
 
 impl StepTriage {
@@ -114,7 +117,7 @@ impl StepTriage {
 
     fn pass_on(&mut self, keep: &mut impl FnMut(&Frame, &[usize], Option<&[bool]>)) {
         let Some(h) = self.delay_line.pop_front() else { return };
-        if h.frame.on_output_rate || h.has_lively {
+        if h.frame.on_output_rate || h.has_lively || h.has_end {
             keep(&h.frame, &h.operators, Some(&h.lively));
         } else if !h.operators.is_empty() {
             keep(&h.frame, &h.operators, None);
@@ -129,8 +132,11 @@ impl StepTriage {
         held.lively.clear();
         held.operators.clear();
         let mut old = self.previous.iter().peekable();
+        let mut ending = Vec::new();
         for c in &frame.contacts {
-            while old.next_if(|o| o.key < c.key).is_some() {}
+            while let Some(o) = old.next_if(|o| o.key < c.key) {
+                ending.push(o.key);
+            }
             let force_n = c.force_n.length();
             let t = Self::LIVELY_TIMESCALE_SECS;
             let (now, lively) = match old.next_if(|o| o.key == c.key) {
@@ -165,9 +171,19 @@ impl StepTriage {
                 }
             }
         }
+        ending.extend(old.map(|o| o.key));
+        // An ending is no approach: it takes no pre-roll, so it is added
+        // after `has_lively` is known.
+        held.has_lively = !held.operators.is_empty();
+        held.has_end = !ending.is_empty();
+        for key in ending {
+            held.operators.push(key.first().operator as usize);
+            if let ContactKey::Pair(_, b) = key {
+                held.operators.push(b.operator as usize);
+            }
+        }
         held.operators.sort_unstable();
         held.operators.dedup();
-        held.has_lively = !held.operators.is_empty();
         std::mem::swap(&mut self.previous, &mut self.next);
         self.next.clear();
         self.previous_secs = frame.time_secs;

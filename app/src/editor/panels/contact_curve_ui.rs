@@ -49,16 +49,28 @@ pub fn contact_curve_ui(
         let first = curve.times_secs.first().copied().unwrap_or(0.0);
         let last = curve.times_secs.last().copied().unwrap_or(0.0);
         let clamp = |t: f64| t.clamp(first, last);
-        if ui.button("◀ frame").on_hover_text(format!("{:.0} ms back", frame_secs * 1e3)).clicked() {
+        if ui
+            .button("◀ frame")
+            .on_hover_text(format!("{:.0} ms back", frame_secs * 1e3))
+            .clicked()
+        {
             moved = Some(clamp(cursor_secs - frame_secs));
         }
-        if ui.button("◀ step").on_hover_text(format!("{} s back", dt_secs)).clicked() {
+        if ui
+            .button("◀ step")
+            .on_hover_text(format!("{} s back", dt_secs))
+            .clicked()
+        {
             moved = Some(clamp(cursor_secs - dt_secs));
         }
         if ui.button("step ▶").on_hover_text(format!("{} s on", dt_secs)).clicked() {
             moved = Some(clamp(cursor_secs + dt_secs));
         }
-        if ui.button("frame ▶").on_hover_text(format!("{:.0} ms on", frame_secs * 1e3)).clicked() {
+        if ui
+            .button("frame ▶")
+            .on_hover_text(format!("{:.0} ms on", frame_secs * 1e3))
+            .clicked()
+        {
             moved = Some(clamp(cursor_secs + frame_secs));
         }
     });
@@ -91,7 +103,11 @@ fn force_plot_ui(ui: &mut Ui, curve: &ContactCurve, cursor_secs: f64) {
         .y_axis_min_width(36.0)
         .allow_scroll(false)
         .show(ui, |plot| {
-            plot.line(Line::new("normal", points(&curve.normal_n)).color(NORMAL_COLOUR).width(1.5));
+            plot.line(
+                Line::new("normal", points(&curve.normal_n))
+                    .color(NORMAL_COLOUR)
+                    .width(1.5),
+            );
             plot.line(Line::new("tangential", points(&curve.tangential_n)).color(TANGENTIAL_COLOUR));
             plot.vline(VLine::new("time cursor", cursor_secs).color(Color32::WHITE));
         });
@@ -108,17 +124,20 @@ fn values_ui(ui: &mut Ui, curve: &ContactCurve, cursor_secs: f64) {
         ui.weak(format!("The cursor at {cursor_secs:.4} s is before the contact."));
         return;
     };
-    Grid::new("contact at cursor").num_columns(2).striped(true).show(ui, |ui| {
-        let mut row = |key: &str, value: String| {
-            ui.weak(key);
-            ui.label(value);
-            ui.end_row();
-        };
-        row("At", format!("{:.4} s", curve.times_secs[i]));
-        row("Normal force", format!("{:.0} N", curve.normal_n[i]));
-        row("Tangential force", format!("{:.0} N", curve.tangential_n[i]));
-        row("Overlap", format!("{:.2} mm", curve.overlap_mm[i]));
-        row("Closing speed", format!("{:.3} m/s", curve.closing_speed_m_s[i]));
-        row("Impulse", format!("{:.2} N·s", curve.impulse_n_s[i]));
-    });
+    Grid::new("contact at cursor")
+        .num_columns(2)
+        .striped(true)
+        .show(ui, |ui| {
+            let mut row = |key: &str, value: String| {
+                ui.weak(key);
+                ui.label(value);
+                ui.end_row();
+            };
+            row("At", format!("{:.4} s", curve.times_secs[i]));
+            row("Normal force", format!("{:.0} N", curve.normal_n[i]));
+            row("Tangential force", format!("{:.0} N", curve.tangential_n[i]));
+            row("Overlap", format!("{:.2} mm", curve.overlap_mm[i]));
+            row("Closing speed", format!("{:.3} m/s", curve.closing_speed_m_s[i]));
+            row("Impulse", format!("{:.2} N·s", curve.impulse_n_s[i]));
+        });
 }

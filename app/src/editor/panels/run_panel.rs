@@ -130,7 +130,11 @@ pub(super) fn open_in_rerun_at(app: &mut EditorApp, focus: Option<&crate::record
     match crate::recording::open_viewer(&path, focus) {
         Ok(shown) => {
             app.notice = Some(match focus {
-                Some(f) => format!("Started a new Rerun viewer at {:.3} s, on a copy cut around it: {}", f.secs, shown.display()),
+                Some(f) => format!(
+                    "Started a new Rerun viewer at {:.3} s, on a copy cut around it: {}",
+                    f.secs,
+                    shown.display()
+                ),
                 None => format!("Started a new Rerun viewer on {}", shown.display()),
             })
         }

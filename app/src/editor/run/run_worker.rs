@@ -262,4 +262,3 @@ impl FrameSink for EditorSink<'_> {
         }
     }
 }
-
