@@ -91,6 +91,14 @@ fn click_button(h: &mut Harness<'_, EditorApp>, label: &'static str) {
     h.run_ok();
 }
 
+/// Scrolls the button labelled `label` into view, then clicks it: a click
+/// is a pointer event at its place, and the panel scrolls.
+fn click_in_view(h: &mut Harness<'_, EditorApp>, label: &'static str) {
+    h.get_by_label(label).scroll_to_me();
+    h.run_ok();
+    click_button(h, label);
+}
+
 /// Replaces the text of the field labelled `label`.
 fn type_into(h: &mut Harness<'_, EditorApp>, label: &'static str, text: &str) {
     h.get_by_label(label).click();
@@ -905,7 +913,8 @@ fn the_inspector_shows_the_contact_curve_at_step_resolution_and_steps_the_cursor
         .unwrap();
     let (top, _) = contact_rows(&h).remove(0);
     h.get_by_label(&top).click();
-    h.run();
+    // The curve loads on a thread of its own, with a spinner that repaints.
+    h.step();
     use quakesway_app::editor::results::CurveState;
     let start = Instant::now();
     let curve = loop {
@@ -941,19 +950,19 @@ fn the_inspector_shows_the_contact_curve_at_step_resolution_and_steps_the_cursor
         .collect();
     assert!(near.len() >= 15, "step resolution around the peak: {near:?}");
     assert!(near.windows(2).all(|w| (w[1] - w[0] - dt).abs() < 1e-9), "{near:?}");
-    h.run();
-    assert!(h.query_by_label("Overlap").is_some() && h.query_by_label("Impulse").is_some());
 
     // One step, then one frame, then back: the cursor moves by exactly that.
-    click_button(&mut h, "Show the peak");
+    click_in_view(&mut h, "Show the peak");
+    assert!(h.query_by_label("Overlap").is_some() && h.query_by_label("Impulse").is_some());
     let at = h.state().run_view().cursor_secs;
-    click_button(&mut h, "step ▶");
-    assert!((h.state().run_view().cursor_secs - (at + dt)).abs() < 1e-12);
-    click_button(&mut h, "◀ step");
+    click_in_view(&mut h, "step ▶");
+    let now = h.state().run_view().cursor_secs;
+    assert!((now - (at + dt)).abs() < 1e-12, "one step on from {at} s is {now} s");
+    click_in_view(&mut h, "◀ step");
     assert!((h.state().run_view().cursor_secs - at).abs() < 1e-12);
-    click_button(&mut h, "frame ▶");
+    click_in_view(&mut h, "frame ▶");
     assert!((h.state().run_view().cursor_secs - (at + frame)).abs() < 1e-12);
-    click_button(&mut h, "◀ frame");
+    click_in_view(&mut h, "◀ frame");
     assert!((h.state().run_view().cursor_secs - at).abs() < 1e-12);
     // The normal force at the peak row is shown.
     let i = curve.row_at(at).unwrap();
@@ -964,7 +973,8 @@ fn the_inspector_shows_the_contact_curve_at_step_resolution_and_steps_the_cursor
     );
 
     // Playback from 1× down to 0.01×.
-    h.get_by_label("1×").click();
+    assert_eq!(h.state().run_view().playback_speed, 1.0);
+    h.get_by_label("speed").click();
     h.run();
     h.get_by_label("0.01×").click();
     h.run();

@@ -1,4 +1,4 @@
-use egui::{Color32, Label, ProgressBar, RichText, Slider, Ui};
+use egui::{Color32, Label, ProgressBar, RichText, Slider, SliderClamping, Ui};
 
 use super::run_panel::progress_text;
 use crate::editor::EditorApp;
@@ -39,7 +39,11 @@ pub fn status_bar_ui(ui: &mut Ui, app: &mut EditorApp) {
                 Slider::new(&mut app.run.cursor_secs, 0.0..=end)
                     .step_by(step)
                     .suffix(" s")
-                    .fixed_decimals(2),
+                    .fixed_decimals(2)
+                    // Only a drag snaps to the output frames: `Always` would
+                    // round the cursor to a frame on every repaint, undoing
+                    // the contact inspector's one-step moves.
+                    .clamping(SliderClamping::Edits),
             )
             .labelled_by(l.id);
             if ui.button("◀").on_hover_text("Previous frame").clicked() {
@@ -82,7 +86,8 @@ fn speed_text(speed: f64) -> String {
 
 /// The playback speed, chosen from [`PLAYBACK_SPEEDS`].
 fn playback_speed_ui(ui: &mut Ui, speed: &mut f64) {
-    egui::ComboBox::from_id_salt("playback speed")
+    // Labelled, so that a screen reader (and a test) can name it.
+    egui::ComboBox::new("playback speed", "speed")
         .selected_text(speed_text(*speed))
         .width(64.0)
         .show_ui(ui, |ui| {
