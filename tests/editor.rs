@@ -542,17 +542,7 @@ fn a_completed_run_writes_its_results_and_can_be_scrubbed() {
     let out = dir.path().join("out");
     let mut h = harness(Some(scenario));
     h.state_mut().set_output_folder(Some(out.clone()));
-    h.run();
-    click_button(&mut h, "Runs");
-    click_button(&mut h, "▶ Run");
-    assert!(
-        wait_until(&mut h, Duration::from_secs(120), |app| !app
-            .run_view()
-            .status
-            .is_active()),
-        "the run did not end"
-    );
-    assert_eq!(h.state().run_view().status, RunStatus::Finished);
+    run_to_the_end(&mut h, Duration::from_secs(120));
     let progress = h.state().run_view().progress.unwrap();
     assert_eq!(progress.fraction(), 1.0, "a finished run shows all of it done");
     assert_eq!(progress.eta_secs, 0.0);
@@ -628,17 +618,7 @@ fn the_injury_findings_of_a_run_are_listed_and_a_click_scrubs_to_one() {
     let mut h = harness(Some(repo().join("scenarios/case-a.ron")));
     let out = tempfile::tempdir().unwrap();
     h.state_mut().set_output_folder(Some(out.path().to_owned()));
-    h.run();
-    click_button(&mut h, "Runs");
-    click_button(&mut h, "▶ Run");
-    assert!(
-        wait_until(&mut h, Duration::from_secs(600), |app| !app
-            .run_view()
-            .status
-            .is_active()),
-        "the run did not end"
-    );
-    assert_eq!(h.state().run_view().status, RunStatus::Finished);
+    run_to_the_end(&mut h, Duration::from_secs(600));
     let summary = h.state().run_view().result.as_ref().unwrap().summary.clone();
     let (finding_secs, label) = summary
         .operators
@@ -733,22 +713,25 @@ fn unsaved_changes_are_asked_about_before_they_are_lost() {
 
 // --- Results tab: contacts table and inspector ---
 
+/// Runs the editor's scenario from the Runs tab and waits, up to `within`,
+/// for the run to finish.
+fn run_to_the_end(h: &mut Harness<'_, EditorApp>, within: Duration) {
+    h.run();
+    click_button(h, "Runs");
+    click_button(h, "▶ Run");
+    assert!(
+        wait_until(h, within, |app| !app.run_view().status.is_active()),
+        "the run did not end"
+    );
+    assert_eq!(h.state().run_view().status, RunStatus::Finished);
+}
+
 /// An editor that ran `scenario` (a shipped one) to the end and shows the
 /// Results tab.
 fn results_of(scenario: &str) -> Harness<'static, EditorApp> {
     let mut h = harness(Some(repo().join("scenarios").join(scenario)));
     h.state_mut().set_output_folder(None);
-    h.run();
-    click_button(&mut h, "Runs");
-    click_button(&mut h, "▶ Run");
-    assert!(
-        wait_until(&mut h, Duration::from_secs(600), |app| !app
-            .run_view()
-            .status
-            .is_active()),
-        "the run did not end"
-    );
-    assert_eq!(h.state().run_view().status, RunStatus::Finished);
+    run_to_the_end(&mut h, Duration::from_secs(600));
     h.run();
     click_button(&mut h, "Results");
     h

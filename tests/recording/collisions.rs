@@ -58,9 +58,12 @@ fn contacts_ended(summary: &Value) -> Vec<Ended> {
         .collect()
 }
 
+/// An episode's name and its force rows (time, ns; normal and tangential, N).
+type Episode = (String, Vec<(i64, Vec<f64>)>);
+
 /// The episodes of the recording: name → its force rows (normal,
 /// tangential), in time order.
-fn episodes(rec: &RecordingReader) -> Vec<(String, Vec<(i64, Vec<f64>)>)> {
+fn episodes(rec: &RecordingReader) -> Vec<Episode> {
     let prefix = format!("/{}/", EntityPaths::CONTACTS);
     rec.entity_paths()
         .into_iter()
@@ -86,7 +89,7 @@ fn unescaped(part: &str) -> String {
 
 /// The episode of `ended`: its name is the parties', perhaps with `_2`,
 /// `_3`, and its first row is when the contact began.
-fn episode_of<'a>(ended: &Ended, episodes: &'a [(String, Vec<(i64, Vec<f64>)>)]) -> &'a (String, Vec<(i64, Vec<f64>)>) {
+fn episode_of<'a>(ended: &Ended, episodes: &'a [Episode]) -> &'a Episode {
     episodes
         .iter()
         .filter(|(name, _)| {

@@ -6,6 +6,9 @@ use quakesway_sim::operator::ParticleKind;
 use super::TIMELINE;
 use super::recorded_contacts::{component, decode};
 
+/// A series' rows as read: (time, ns; values).
+type SeriesRows = Vec<(i64, Vec<f64>)>;
+
 /// One contact episode's series read back from a recording (see
 /// [`super::EntityPaths::contact_series`]), at the rows it was logged at:
 /// every step around an impact and its 20 ms pre-roll, the output rate
@@ -55,7 +58,7 @@ impl ContactCurve {
                     .is_some_and(|k| k.parse::<u32>().is_ok())
         };
         // episode → leaf → rows (ns, values).
-        let mut found: Vec<(String, [Vec<(i64, Vec<f64>)>; 4])> = Vec::new();
+        let mut found: Vec<(String, [SeriesRows; 4])> = Vec::new();
         for chunk in &chunks {
             if chunk.is_static() {
                 continue;

@@ -16,6 +16,7 @@ use rerun::{EntityPath, EntityPathPart};
 /// - `world/rest_outline`: the floor's outline where it stands at rest (the
 ///   absolute view only).
 /// - `legend`: a text document with the colours and the force arrow scale.
+///
 /// The blueprint plots every series with min/max aggregation, so a peak
 /// shows at any zoom.
 ///

@@ -7,6 +7,9 @@ use rerun::log::Chunk;
 
 use super::TIMELINE;
 
+/// A point's rows as read: (time, ns; position, m).
+type PointRows = Vec<(i64, [f32; 3])>;
+
 /// What `quakesway view` needs of a recording: its messages, its operators
 /// and its contact episodes with their peaks, read back from an `.rrd`.
 pub(crate) struct RecordedContacts {
@@ -41,7 +44,7 @@ impl RecordedContacts {
         let (messages, chunks) = decode(path)?;
         let mut operators = Vec::new();
         let mut force: Vec<(String, Vec<(i64, f64)>)> = Vec::new();
-        let mut origins: Vec<(String, Vec<(i64, [f32; 3])>)> = Vec::new();
+        let mut origins: Vec<(String, PointRows)> = Vec::new();
         let timeline = rerun::TimelineName::from(TIMELINE);
         for chunk in &chunks {
             let parts: Vec<String> = chunk
@@ -51,10 +54,8 @@ impl RecordedContacts {
                 .collect();
             let parts: Vec<&str> = parts.iter().map(String::as_str).collect();
             match parts.as_slice() {
-                ["world", "room", "operators", name, "body"] => {
-                    if !operators.iter().any(|o| o == name) {
-                        operators.push((*name).to_owned());
-                    }
+                ["world", "room", "operators", name, "body"] if !operators.iter().any(|o| o == name) => {
+                    operators.push((*name).to_owned());
                 }
                 ["series", "contacts", "force", episode] if !chunk.is_static() => {
                     let Some(id) = component(chunk, "Scalars:scalars") else {
