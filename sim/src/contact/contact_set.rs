@@ -43,6 +43,37 @@ pub struct ContactForces {
     pub active: Vec<ActiveContact>,
     /// Contacts that began or ended in this step, in key order.
     pub events: Vec<ContactEvent>,
+    /// The operators whose entries above the last step wrote: the only
+    /// ones that can be non-zero, so the next step zeroes just those. A
+    /// crowd of 1000 has 216 kB of these arrays; zeroing all of them at
+    /// every contact step inside a window, where only the few operators at
+    /// the contact step take part (docs/step-control.md), made each of those
+    /// steps cost as much as the whole crowd.
+    written: Vec<u32>,
+}
+
+impl ContactForces {
+    /// Makes every array `operators` long and zero, touching only the
+    /// entries the last step wrote when the length is unchanged.
+    fn reset(&mut self, operators: usize) {
+        let zero = [DVec3::ZERO; 3];
+        if self.body_n.len() == operators && self.floor_n.len() == operators && self.applied_n.len() == operators {
+            for &i in &self.written {
+                let i = i as usize;
+                self.body_n[i] = zero;
+                self.floor_n[i] = zero;
+                self.applied_n[i] = zero;
+            }
+        } else {
+            for v in [&mut self.body_n, &mut self.floor_n, &mut self.applied_n] {
+                v.clear();
+                v.resize(operators, zero);
+            }
+        }
+        self.written.clear();
+        self.active.clear();
+        self.events.clear();
+    }
 }
 
 /// All contacts of a scenario: neighbour lists refreshed as the particles
@@ -114,14 +145,7 @@ impl ContactSet {
         dt_secs: f64,
         out: &mut ContactForces,
     ) {
-        out.body_n.clear();
-        out.body_n.resize(bodies.len(), [DVec3::ZERO; 3]);
-        out.floor_n.clear();
-        out.floor_n.resize(bodies.len(), [DVec3::ZERO; 3]);
-        out.applied_n.clear();
-        out.applied_n.resize(bodies.len(), [DVec3::ZERO; 3]);
-        out.active.clear();
-        out.events.clear();
+        out.reset(bodies.len());
         if self.lists_are_stale(bodies) {
             self.rebuild_lists(bodies, obstacles);
         }
@@ -175,8 +199,10 @@ impl ContactSet {
             records.push(record);
             let a = touch.key.first();
             let applied = force.applied_n(dt_secs);
+            out.written.push(a.operator);
             match touch.key {
                 ContactKey::Pair(_, b) => {
+                    out.written.push(b.operator);
                     out.body_n[a.operator as usize][a.kind.index()] += total;
                     out.body_n[b.operator as usize][b.kind.index()] -= total;
                     out.applied_n[a.operator as usize][a.kind.index()] += applied;

@@ -11,6 +11,9 @@ pub struct NeighbourGrid {
     cell_start: Vec<u32>,
     cell_items: Vec<u32>,
     particle_cells: Vec<u32>,
+    /// The next free slot of each cell while filling: kept, so that making
+    /// the lists again allocates nothing once the buffers have grown.
+    fill: Vec<u32>,
 }
 
 impl NeighbourGrid {
@@ -73,9 +76,10 @@ impl NeighbourGrid {
         }
         self.cell_items.clear();
         self.cell_items.resize(count, 0);
-        let mut fill = self.cell_start.clone();
+        self.fill.clear();
+        self.fill.extend_from_slice(&self.cell_start);
         for (index, c) in self.particle_cells.iter().enumerate() {
-            let slot = &mut fill[*c as usize];
+            let slot = &mut self.fill[*c as usize];
             self.cell_items[*slot as usize] = index as u32;
             *slot += 1;
         }

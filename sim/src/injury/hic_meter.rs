@@ -34,9 +34,17 @@ pub struct HicMeter {
     integral_g_secs: f64,
     /// The worst window so far.
     best: Option<HicWindow>,
+    /// `(start s, a g)` of the steps of positive acceleration that start at
+    /// or after the oldest boundary, each larger than every later one: the
+    /// front is the largest acceleration any window ending now can hold.
+    peaks: VecDeque<(f64, f64)>,
 }
 
 impl HicMeter {
+    /// How much the bound on a window's HIC is widened before it rules the
+    /// windows out: far more than the rounding of their arithmetic.
+    const BOUND_MARGIN: f64 = 1.001;
+
     /// A meter for windows of at most `max_window_secs` (0.015 for HIC15).
     pub fn new(max_window_secs: f64) -> Self {
         Self {
@@ -44,6 +52,7 @@ impl HicMeter {
             boundaries: VecDeque::new(),
             integral_g_secs: 0.0,
             best: None,
+            peaks: VecDeque::new(),
         }
     }
 
@@ -85,6 +94,21 @@ impl HicMeter {
         {
             self.boundaries.pop_front();
         }
+        if accel_g > 0.0 {
+            while self.peaks.back().is_some_and(|&(_, a)| a <= accel_g) {
+                self.peaks.pop_back();
+            }
+            self.peaks.push_back((t_start_secs, accel_g));
+        }
+        if let Some(&(oldest, _)) = self.boundaries.front() {
+            while self
+                .peaks
+                .front()
+                .is_some_and(|&(t, _)| t < oldest - TIME_TOLERANCE_SECS)
+            {
+                self.peaks.pop_front();
+            }
+        }
         if accel_g == 0.0 {
             // Nothing but zero acceleration left in the window: a later window
             // starting at any kept boundary has the same integral as one
@@ -92,6 +116,7 @@ impl HicMeter {
             // worth keeping.
             if self.boundaries.front().is_some_and(|&(_, i)| i == self.integral_g_secs) {
                 self.boundaries.clear();
+                self.peaks.clear();
                 self.integral_g_secs = 0.0;
                 self.boundaries.push_back((t_end_secs, 0.0));
             }
@@ -106,6 +131,20 @@ impl HicMeter {
             return;
         };
         let mut best = self.best;
+        // No window ending here can beat the best so far when even the
+        // longest one, at the largest acceleration in it throughout, would
+        // not (`HIC ≤ (t2 − t1) · a_max^2.5`). A head resting on the floor
+        // after a hard impact is most of a fall's contact steps, and this
+        // loop over a window's boundaries at each of them was a fifteenth of
+        // a standing operator's run (BENCHMARKS.md). The margin covers
+        // rounding many times over, so the result is the same bit for bit.
+        if let (Some(b), Some(&(t_oldest, _)), Some(&(_, a_max))) = (best, self.boundaries.front(), self.peaks.front())
+        {
+            let bound = (t2 - t_oldest) * a_max * a_max * a_max.sqrt();
+            if b.hic15 > Self::BOUND_MARGIN * bound {
+                return;
+            }
+        }
         for &(t1, i1) in self.boundaries.iter().rev().skip(1) {
             let duration_secs = t2 - t1;
             let integral_g_secs = i2 - i1;

@@ -1,4 +1,4 @@
-use glam::DVec2;
+use glam::{DVec2, DVec3};
 
 use super::{OperatorState, PlaneState};
 
@@ -58,6 +58,23 @@ impl OperatorTrig {
             self.heading_rad = state.heading_rad;
         }
         self.planes = [PlaneTrig::of(&state.sagittal), PlaneTrig::of(&state.frontal)];
+    }
+
+    /// `e_f` of `state`: these axes when they are of its heading, bit for
+    /// bit what [`OperatorState::forward`] gives without its sine and cosine.
+    pub fn forward_of(&self, state: &OperatorState) -> DVec2 {
+        if state.heading_rad.to_bits() == self.heading_rad.to_bits() {
+            self.forward
+        } else {
+            state.forward()
+        }
+    }
+
+    /// [`OperatorState::to_body_frame`] with [`Self::forward_of`]'s axes.
+    pub fn to_body_frame(&self, state: &OperatorState, v: DVec3) -> DVec3 {
+        let f = self.forward_of(state);
+        let l = f.perp();
+        DVec3::new(v.x * f.x + v.y * f.y, v.x * l.x + v.y * l.y, v.z)
     }
 
     /// `e_l = (−sin ψ, cos ψ)`.

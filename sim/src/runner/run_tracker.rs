@@ -1,5 +1,6 @@
 use glam::DVec2;
 
+use super::operator_step::OperatorStep;
 use super::sim_operator::StepEvents;
 use super::{
     Event, EventKind, FrameSink, GroundMotionSummary, ObstacleHit, OperatorSummary, SimOperator, Summary, WorstContact,
@@ -56,11 +57,11 @@ impl RunTracker {
                     PairKind::BodyFloor => summary
                         .peak_floor_impact_n
                         .get_mut(k)
-                        .observe(op.state.to_body_frame(forces.floor_n[i][k]), time_secs),
+                        .observe(op.to_body_frame(forces.floor_n[i][k]), time_secs),
                     _ => summary
                         .peak_contact_force_n
                         .get_mut(k)
-                        .observe(op.state.to_body_frame(forces.body_n[i][k]), time_secs),
+                        .observe(op.to_body_frame(forces.body_n[i][k]), time_secs),
                 }
             };
             observe(contact.key.first());
@@ -235,9 +236,18 @@ impl RunTracker {
         }
     }
 
-    /// Per-step maxima that need the new state.
-    pub(crate) fn after_step(&mut self, operators: &[SimOperator], _time_secs: f64) {
-        for ((op, summary), start) in operators.iter().zip(&mut self.operators).zip(&self.head_start_m) {
+    /// Per-step maxima that need the new state, of the operators that
+    /// moved in this step (`plan`): the others' are as they were.
+    pub(crate) fn after_step(&mut self, operators: &[SimOperator], plan: &[OperatorStep], _time_secs: f64) {
+        for (((op, summary), start), step) in operators
+            .iter()
+            .zip(&mut self.operators)
+            .zip(&self.head_start_m)
+            .zip(plan)
+        {
+            if *step == OperatorStep::Skip {
+                continue;
+            }
             let d = op.geometry.position(ParticleKind::Head).truncate().distance(*start);
             if d > summary.peak_head_displacement_m {
                 summary.peak_head_displacement_m = d;
@@ -259,7 +269,7 @@ impl RunTracker {
         cancelled: bool,
     ) -> Summary {
         let motion = &scenario.ground_motion;
-        let intensity = motion.jma_intensity();
+        let intensity = scenario.jma_intensity();
         let mut events = self.events.clone();
         // Stable: events of one instant keep the order they happened in.
         events.sort_by(|a, b| a.secs.total_cmp(&b.secs));

@@ -177,6 +177,13 @@ impl SimOperator {
         self.geometry = ParticleKinematics::of(&ParticleGeometry::with_trig(&self.body, &self.state, &self.trig));
     }
 
+    /// A floor-frame vector in this operator's body frame (forward, left,
+    /// up), from the heading's sine and cosine kept since it last changed:
+    /// contact peaks and frames ask for it per contact and per step.
+    pub fn to_body_frame(&self, v: DVec3) -> DVec3 {
+        self.trig.to_body_frame(&self.state, v)
+    }
+
     /// What the contact search needs to know about this operator.
     pub fn contact_body(&self) -> ContactBody {
         let b = &self.body;
@@ -260,9 +267,7 @@ impl SimOperator {
                 self.reference = self.route.advance(dt, self.state.cop_m, self.body.sagittal.step_out_m);
                 if let Some(target) = self.route.heading_target_rad() {
                     let max_turn = self.body.max_turn_rate_deg_per_s.to_radians() * dt;
-                    let error = (target - self.state.heading_rad + std::f64::consts::PI)
-                        .rem_euclid(std::f64::consts::TAU)
-                        - std::f64::consts::PI;
+                    let error = heading_error_rad(target, self.state.heading_rad);
                     self.state.heading_rad += error.clamp(-max_turn, max_turn);
                 }
             }
@@ -282,7 +287,7 @@ impl SimOperator {
             self.state.mode = OperatorMode::Falling;
             self.control = [ControlOutput::default(); 2];
             let lean = self.geometry.position(ParticleKind::Head) - self.geometry.position(ParticleKind::Foot);
-            let body = self.state.to_body_frame(lean);
+            let body = self.to_body_frame(lean);
             let deg = body.y.atan2(body.x).to_degrees();
             events.fell = Some((FallDirection::from_deg(deg), deg));
         }
@@ -377,4 +382,9 @@ impl SimOperator {
         let low = !(head_z >= self.fall_head_height_m());
         tilted || low
     }
+}
+
+/// How far the heading must turn to face `target_rad`, rad, in [−π, π).
+fn heading_error_rad(target_rad: f64, heading_rad: f64) -> f64 {
+    (target_rad - heading_rad + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU) - std::f64::consts::PI
 }

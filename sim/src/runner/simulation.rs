@@ -42,6 +42,7 @@ pub struct Simulation {
     frame: Frame,
     step_events: Vec<StepEvents>,
     floor_touches: Vec<Option<ParticleKind>>,
+    floor_touched: Vec<usize>,
     control: StepControl,
     bodies_stale: bool,
     operator_steps: u64,
@@ -94,6 +95,7 @@ impl Simulation {
             obstacles: scenario.obstacles.clone(),
             step_events: vec![StepEvents::default(); operators.len()],
             floor_touches: Vec::new(),
+            floor_touched: Vec::new(),
             control: StepControl::new(operators.len(), steps_per_coarse),
             bodies_stale: false,
             operator_steps: 0,
@@ -188,10 +190,7 @@ impl Simulation {
         self.tracker
             .contacts(&self.operators, &self.forces, &self.obstacles, time_secs, sink);
         let on_output_rate = self.step.is_multiple_of(self.steps_per_frame);
-        if on_output_rate
-            || sink.every_step()
-            || (!self.forces.active.is_empty() && sink.every_step_during_contact())
-        {
+        if on_output_rate || sink.every_step() || (!self.forces.active.is_empty() && sink.every_step_during_contact()) {
             self.fill_frame(on_output_rate);
             sink.frame(&self.frame);
         }
@@ -211,15 +210,23 @@ impl Simulation {
         }
         .min(self.steps_total - self.step);
         if choosing {
-            self.control.choose(
-                &self.operators,
-                &self.bodies,
-                &mut self.contacts,
-                &self.obstacles,
-                time_secs,
-                window_steps as f64 * dt,
-                self.scenario.walk_trigger_secs,
-            );
+            let parallel = self.parallel_with(self.threads(), self.operators.len() - self.at_rest);
+            let mut choose = || {
+                self.control.choose(
+                    &self.operators,
+                    &self.bodies,
+                    &mut self.contacts,
+                    &self.obstacles,
+                    time_secs,
+                    window_steps as f64 * dt,
+                    self.scenario.walk_trigger_secs,
+                    parallel,
+                )
+            };
+            match &self.pool {
+                Some(pool) if parallel => pool.install(choose),
+                _ => choose(),
+            }
         }
         // A window nobody needs the contact step in is one step for all.
         let jump = choosing && self.control.fine_count() == 0;
@@ -251,11 +258,17 @@ impl Simulation {
         for observer in &mut self.observers {
             observer.observe(&observed);
         }
-        self.floor_touches.clear();
+        // Only the entries the last step set can be set: resetting those,
+        // not all of them, keeps a window's inner steps in a crowd to the
+        // few operators that take them.
         self.floor_touches.resize(self.operators.len(), None);
+        for i in self.floor_touched.drain(..) {
+            self.floor_touches[i] = None;
+        }
         for contact in &self.forces.active {
             if let ContactKey::Floor(p) = contact.key {
                 self.floor_touches[p.operator as usize].get_or_insert(p.kind);
+                self.floor_touched.push(p.operator as usize);
             }
         }
         let advancing = if window_start {
@@ -281,7 +294,7 @@ impl Simulation {
                 self.tracker.operator_events(i, events, time_secs, end, sink);
             }
         }
-        self.tracker.after_step(&self.operators, after);
+        self.tracker.after_step(&self.operators, self.control.plan(), after);
         if choosing {
             self.control.plan_inside_window();
         }
@@ -305,11 +318,7 @@ impl Simulation {
             *events = op.advance(ctx, &forces.applied_n[i], touches[i]);
             *body = op.contact_body();
         };
-        let threads = self
-            .pool
-            .as_ref()
-            .map_or_else(rayon::current_num_threads, |p| p.current_num_threads());
-        if self.parallel_with(threads, advancing) {
+        if self.parallel_with(self.threads(), advancing) {
             let operators = &mut self.operators;
             let step_events = &mut self.step_events;
             let bodies = &mut self.bodies;
@@ -354,6 +363,13 @@ impl Simulation {
             }
             _ => self.run_here(sink, check_every, keep_going),
         }
+    }
+
+    /// The threads operators are advanced on.
+    fn threads(&self) -> usize {
+        self.pool
+            .as_ref()
+            .map_or_else(rayon::current_num_threads, |p| p.current_num_threads())
     }
 
     /// Whether `advancing` operators are advanced in parallel on `threads`
@@ -424,7 +440,7 @@ impl Simulation {
         self.frame.floor_acceleration_m_s2 = self.scenario.ground_motion.acceleration_at(time_secs);
         self.frame.operators.clear();
         for (i, op) in self.operators.iter().enumerate() {
-            let to_body = |f: &[DVec3; 3]| f.map(|v| op.state.to_body_frame(v));
+            let to_body = |f: &[DVec3; 3]| f.map(|v| op.to_body_frame(v));
             self.frame.operators.push(OperatorFrame {
                 mode: op.state.mode,
                 cop_m: op.state.cop_m,

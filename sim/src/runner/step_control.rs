@@ -1,3 +1,5 @@
+use rayon::prelude::*;
+
 use super::SimOperator;
 use super::operator_step::OperatorStep;
 use crate::contact::{ContactBody, ContactSet};
@@ -92,7 +94,8 @@ impl StepControl {
     }
 
     /// Chooses, at the start of a window of `window_secs`, which operators
-    /// take the contact step through it, from the state at `time_secs`.
+    /// take the contact step through it, from the state at `time_secs`;
+    /// `parallel` on the current rayon pool.
     pub(crate) fn choose(
         &mut self,
         operators: &[SimOperator],
@@ -102,15 +105,16 @@ impl StepControl {
         time_secs: f64,
         window_secs: f64,
         walk_trigger_secs: Option<f64>,
+        parallel: bool,
     ) {
         let h = window_secs;
-        for (i, op) in operators.iter().enumerate() {
-            self.fine[i] = match op.state.mode {
+        let own = |(op, (fine, reach)): (&SimOperator, (&mut bool, &mut [f64; 3]))| {
+            *fine = match op.state.mode {
                 OperatorMode::Falling => true,
                 OperatorMode::Down => false,
                 OperatorMode::Standing | OperatorMode::Walking => op.near_event(time_secs, h, walk_trigger_secs),
             };
-            self.reach_m[i] = match op.state.mode {
+            *reach = match op.state.mode {
                 OperatorMode::Down => [0.0; 3],
                 _ => op.geometry.velocity_m_s.map(|v| {
                     Self::SPEED_SAFETY * v.length() * h
@@ -118,6 +122,20 @@ impl StepControl {
                         + Self::DISTANCE_MARGIN_M
                 }),
             };
+        };
+        // Each operator's own part of the choice reads only its own state, so
+        // it is the same on any thread; in a crowd it is a serial pass over
+        // every operator at every window start otherwise.
+        if parallel {
+            operators
+                .par_iter()
+                .zip(self.fine.par_iter_mut().zip(self.reach_m.par_iter_mut()))
+                .for_each(own);
+        } else {
+            operators
+                .iter()
+                .zip(self.fine.iter_mut().zip(self.reach_m.iter_mut()))
+                .for_each(own);
         }
         contacts.mark_near(bodies, obstacles, &self.reach_m, &mut self.fine);
         self.fine_count = 0;

@@ -1,5 +1,5 @@
 use std::path::Path;
-use std::sync::Arc;
+use std::sync::{Arc, OnceLock};
 
 use glam::DVec2;
 
@@ -9,7 +9,7 @@ use super::{
     ScenarioError, parse_document, read_text,
 };
 use crate::control::PlaneController;
-use crate::ground_motion::GroundMotion;
+use crate::ground_motion::{GroundMotion, JmaIntensity};
 use crate::obstacle::{ObstacleBox, ObstacleKind, ObstacleSet};
 use crate::operator::{Body, OperatorState, ParticleGeometry, ParticleKind, Plane, PlaneCoefficients};
 
@@ -54,6 +54,11 @@ pub struct ResolvedScenario {
     pub walk_trigger_secs: Option<f64>,
     /// Problems worth a look that do not stop a run.
     pub warnings: Vec<Issue>,
+    /// [`GroundMotion::jma_intensity`] of `ground_motion`, made on first
+    /// use: every run's summary reports it, and filtering a 190 s record
+    /// for it took a thirteenth of the instructions of a run of one
+    /// standing operator (BENCHMARKS.md).
+    jma_intensity: OnceLock<JmaIntensity>,
 }
 
 /// Steps a contact must span at least, for the stiffest pair, so that the
@@ -148,7 +153,14 @@ impl ResolvedScenario {
             duration_secs,
             walk_trigger_secs,
             warnings: issues.warnings,
+            jma_intensity: OnceLock::new(),
         })
+    }
+
+    /// The JMA instrumental intensity of the ground motion as resolved
+    /// (MODEL.md §5), computed once per resolved scenario.
+    pub fn jma_intensity(&self) -> JmaIntensity {
+        *self.jma_intensity.get_or_init(|| self.ground_motion.jma_intensity())
     }
 }
 

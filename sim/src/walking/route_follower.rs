@@ -23,6 +23,11 @@ pub struct RouteFollower {
     points_m: Vec<DVec2>,
     /// Length of the route from each point to the goal, m.
     to_goal_m: Vec<f64>,
+    /// Each segment's unit direction and its angle, made once: a walking
+    /// operator asks for both at every contact step, and a normalisation and
+    /// an `atan2` per step showed in the profile (BENCHMARKS.md). The same
+    /// arithmetic as at the step, so the same bits.
+    segments: Vec<Option<(DVec2, f64)>>,
     segment: usize,
     position_m: DVec2,
     walking_speed_m_s: f64,
@@ -46,8 +51,13 @@ impl RouteFollower {
         for i in (0..points_m.len().saturating_sub(1)).rev() {
             to_goal_m[i] = to_goal_m[i + 1] + points_m[i].distance(points_m[i + 1]);
         }
+        let segments = points_m
+            .windows(2)
+            .map(|w| (w[1] - w[0]).try_normalize().map(|d| (d, d.to_angle())))
+            .collect();
         Self {
             to_goal_m,
+            segments,
             points_m,
             segment: 0,
             position_m: start_m,
@@ -81,13 +91,16 @@ impl RouteFollower {
         if self.arrived() {
             return None;
         }
-        (self.points_m[self.segment + 1] - self.points_m[self.segment]).try_normalize()
+        self.segments[self.segment].map(|(d, _)| d)
     }
 
     /// The heading an operator should turn towards: along the current segment,
     /// or for one still at the start, towards the first route point.
     pub fn heading_target_rad(&self) -> Option<f64> {
-        self.direction().map(|d| d.to_angle())
+        if self.arrived() {
+            return None;
+        }
+        self.segments[self.segment].map(|(_, angle)| angle)
     }
 
     /// Starts walking (the reference begins to move).
