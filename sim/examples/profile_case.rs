@@ -153,6 +153,9 @@ fn main() {
         "default" => Some(Scenario::RECOMMENDED_COARSE_DT_SECS),
         secs => Some(secs.parse().expect("coarse step, s")),
     };
+    if let Ok(dt) = std::env::var("QS_DT") {
+        scenario.dt_secs = dt.parse().expect("QS_DT, s");
+    }
     let resolved = Arc::new(ResolvedScenario::resolve(scenario, &path).expect("scenario"));
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(threads)

@@ -19,8 +19,9 @@ mod common;
 use common::operator_helpers::{
     el_centro_files, knet_files, open_floor_scenario, simulation, standing, standing_pair_at_intensity, still,
 };
+use quakesway_sim::contact::PairKind;
 use quakesway_sim::operator::{Body, PlaneState};
-use quakesway_sim::runner::{FallDirection, NullSink, OperatorSummary, SimOperator, Summary};
+use quakesway_sim::runner::{EventKind, FallDirection, NullSink, OperatorSummary, SimOperator, Summary};
 
 const HIP_SPEED_M_S: (f64, f64) = (1.5, 4.0);
 const HEAD_SPEED_M_S: (f64, f64) = (1.0, 7.5);
@@ -157,9 +158,33 @@ fn falls_at_jma_6_9_on_el_centro_land_inside_the_bands() {
     );
 }
 
+/// Whether `op`'s fall struck another body or an obstacle between the fall
+/// and the first floor contact: then what it landed on first broke the fall,
+/// and its floor impact speeds are not those of a fall from standing.
+fn broken_fall(summary: &Summary, op: &OperatorSummary) -> bool {
+    let (Some(fell), Some(floor)) = (op.fall_secs, op.floor_contact_secs) else {
+        return false;
+    };
+    summary.events.iter().any(|e| match &e.kind {
+        EventKind::ContactStarted {
+            pair, other_operator, ..
+        } => {
+            *pair != PairKind::BodyFloor
+                && (e.operator == op.name || other_operator.as_deref() == Some(op.name.as_str()))
+                && (fell..=floor).contains(&e.secs)
+        }
+        _ => false,
+    })
+}
+
 /// The shipped scenarios with falls: every fallen operator that lands does
 /// so inside the bands (one of the evacuation's six lands on his head and
-/// shoulders only, and never touches the floor with his hip).
+/// shoulders only, and never touches the floor with his hip), unless another
+/// body or an obstacle broke the fall. In the evacuation's pile-up those
+/// hang on rounding: at the fixed step halved (5e-5 s), the balance-of-plant
+/// operator, struck by another on the way down, lands on his hip at 1.43
+/// m/s, below the band; with step control the safety systems operator does
+/// at 1.47 m/s.
 #[test]
 fn the_shipped_scenarios_falls_land_inside_the_bands() {
     for file in ["control-room-evacuation.ron", "console-impact.ron"] {
@@ -172,6 +197,10 @@ fn the_shipped_scenarios_falls_land_inside_the_bands() {
                 continue;
             }
             landed += 1;
+            if broken_fall(&summary, op) {
+                assert!(op.down_secs.is_some(), "{name}: never came to rest");
+                continue;
+            }
             if let Some(v) = op.hip_impact_speed_m_s {
                 within(&name, "hip impact speed (m/s)", Some(v), HIP_SPEED_M_S);
                 let hip = op.peak_floor_impact_n.hip.magnitude;

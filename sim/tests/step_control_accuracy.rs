@@ -188,31 +188,12 @@ fn tolerance(a: &Figure) -> f64 {
 
 /// Figures that step control moves by more than the tolerance and
 /// more than halving the fixed step does, with what they are held to: the
-/// measured difference and a little more, so that any growth fails. Each is
-/// a sensitive outcome: where a falling hip lands, and how hard two heads
-/// brush in the evacuation's crowd (where the fixed step itself, at steps
-/// from 1e-4 to 5e-5 s, spreads the turbine operator's head force over 5 %
-/// and its HIC15 over 9 %). docs/step-control.md lists them.
-const KNOWN_EXCEPTIONS: [(&str, &str, f64); 6] = [
-    ("El Centro at JMA 6.4", "facing-0 hip floor impact magnitude", 0.025),
-    ("El Centro at JMA 6.4", "facing-0 hip finding force", 0.025),
-    (
-        "El Centro at JMA 6.4",
-        "facing-0 head floor impact forward-backward",
-        0.03,
-    ),
-    (
-        "control-room-evacuation.ron up to",
-        "turbine operator head contact peak forward-backward",
-        0.04,
-    ),
-    ("control-room-evacuation.ron up to", "turbine operator HIC15", 0.065),
-    (
-        "control-room-evacuation.ron up to",
-        "assistant reactor operator HIC15",
-        0.065,
-    ),
-];
+/// measured difference and a little more, so that any growth fails. With
+/// Heun's method at 1e-3 s there were six, from 2.1 to 5.9 % (a hip landing
+/// on El Centro at JMA 6.4, two heads brushing in the evacuation); with
+/// fourth-order Runge-Kutta at 5e-3 s and the contact step at the route's
+/// corners and turns (docs/step-control.md) there are none.
+const KNOWN_EXCEPTIONS: [(&str, &str, f64); 0] = [];
 
 fn known_exception(case: &str, what: &str) -> Option<f64> {
     KNOWN_EXCEPTIONS

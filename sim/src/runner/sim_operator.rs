@@ -30,14 +30,17 @@ pub struct StepContext {
     pub formulation: ContactFormulation,
     /// Which kinetic energy the equations come from (MODEL.md §2.1).
     pub kinetic_energy: KineticEnergy,
-    /// A coarse step of step control (docs/step-control.md), taken by Heun's
-    /// method; `None` for a contact step, by semi-implicit Euler.
+    /// A coarse step of step control (docs/step-control.md), taken by the
+    /// fourth-order Runge-Kutta method; `None` for a contact step, by
+    /// semi-implicit Euler.
     pub coarse: Option<CoarseStep>,
 }
 
 /// What a coarse step of step control needs beyond a contact step's context.
 #[derive(Clone, Copy, Debug)]
 pub struct CoarseStep {
+    /// Floor acceleration at the middle of the step, m/s², floor frame.
+    pub floor_mid_m_s2: DVec3,
     /// Floor acceleration at the end of the step, m/s², floor frame.
     pub floor_end_m_s2: DVec3,
     /// How many contact steps it stands for: the route is followed at the
@@ -101,6 +104,9 @@ pub struct SimOperator {
 impl SimOperator {
     /// How close the CoP must come to the goal to have reached it, m.
     pub const GOAL_TOLERANCE_M: f64 = 0.1;
+    /// A heading this close to its target has finished turning, rad: the
+    /// last turn step lands on the target only to rounding.
+    pub const TURN_EPSILON_RAD: f64 = 1e-9;
     /// MODEL.md §3.4: a fallen body is at rest once its head and hip have
     /// both been slower than this, m/s, for [`Self::REST_HOLD_SECS`] ...
     pub const REST_SPEED_M_S: f64 = 0.05;
@@ -242,7 +248,7 @@ impl SimOperator {
                 if !self.after_coarse_step {
                     self.shift_velocities(ctx, 0.5 * contact_dt);
                 }
-                self.integrate_coarse(ctx, coarse.floor_end_m_s2);
+                self.integrate_coarse(ctx, coarse.floor_mid_m_s2, coarse.floor_end_m_s2);
                 self.after_coarse_step = true;
                 // A reference moving at a steady speed along a straight line
                 // needs no contact steps; one speeding up or slowing down or
@@ -338,8 +344,8 @@ impl SimOperator {
                 || p.theta2_rad.abs() + grow * p.theta2_rate_rad_s.abs() > limit
         });
         // MODEL.md §3.3: the cart force is cut off the moment the CoP leads
-        // its reference by the step-out limit. Heun's method would smear that
-        // switch over a whole coarse step.
+        // its reference by the step-out limit. A coarse step would smear that
+        // switch over its whole length.
         let steps_out = [
             (self.trig.forward, &self.body.sagittal),
             (self.trig.left(), &self.body.frontal),
@@ -362,7 +368,19 @@ impl SimOperator {
         let head_vz = self.geometry.velocity_m_s[ParticleKind::Head.index()].z;
         let lowest = head_z - grow * head_vz.abs() - StepControl::DISTANCE_MARGIN_M;
         let sinks = !(lowest >= self.fall_head_height_m());
-        sets_off || arrives || tilts || steps_out || saturates || sinks
+        // MODEL.md §3.2: at a waypoint the reference turns at once, and the
+        // heading then turns towards it at its rate. A coarse step holds the
+        // reference's direction and the planes' axes through the window, an
+        // error of the order of the step (on the evacuation's corners, a hip
+        // 1.5 mm off at 5 ms and 0.3 mm at 1 ms: a contact 1.8 ms late).
+        let turns = self.state.mode == OperatorMode::Walking
+            && (self
+                .route
+                .corner_within(grow * self.route.walking_speed_m_s() + StepControl::DISTANCE_MARGIN_M)
+                || self.route.heading_target_rad().is_some_and(|target| {
+                    heading_error_rad(target, self.state.heading_rad).abs() > Self::TURN_EPSILON_RAD
+                }));
+        sets_off || arrives || tilts || steps_out || saturates || sinks || turns
     }
 
     /// MODEL.md §3.4: the head height below which the body has fallen, m.

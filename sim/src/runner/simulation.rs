@@ -244,6 +244,10 @@ impl Simulation {
         let coarse_ctx = StepContext {
             dt_secs: window_steps as f64 * dt,
             coarse: choosing.then(|| CoarseStep {
+                floor_mid_m_s2: self
+                    .scenario
+                    .ground_motion
+                    .acceleration_at((self.step as f64 + 0.5 * window_steps as f64) * dt),
                 floor_end_m_s2: self.scenario.ground_motion.acceleration_at(coarse_end_secs),
                 contact_steps: window_steps as u32,
             }),

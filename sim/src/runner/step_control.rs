@@ -46,7 +46,7 @@ impl StepControl {
     pub(crate) const FALL_WATCH_FRACTION: f64 = 0.25;
     /// A body whose balance control is past this fraction of its force or
     /// torque limit (MODEL.md §3.1) takes the contact step: a clamp is a kink
-    /// that Heun's method steps over.
+    /// that a coarse step steps over.
     pub(crate) const SATURATION_WATCH_FRACTION: f64 = 0.9;
 
     /// Step control for `operators` operators, with `steps_per_coarse`

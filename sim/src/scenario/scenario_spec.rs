@@ -77,9 +77,14 @@ impl Scenario {
     /// MODEL.md §6.
     pub const DEFAULT_DT_SECS: f64 = 1e-4;
     /// The coarse step the shipped scenarios use, s (docs/step-control.md):
-    /// ten contact steps, still 30 steps per period of the fastest closed-loop
-    /// pole (about 33 s⁻¹, MODEL.md §3.1) and 5-10 per record sample.
-    pub const RECOMMENDED_COARSE_DT_SECS: f64 = 1e-3;
+    /// fifty contact steps, taken by fourth-order Runge-Kutta, still 6
+    /// steps per period of the fastest closed-loop pole (about 33 s⁻¹,
+    /// MODEL.md §3.1, `h·λ ≈ 0.17`) and 1-4 per record sample (100-200 Hz,
+    /// linear in between, so a window that starts on a sample never spans
+    /// a kink); the largest that the accuracy checks of
+    /// sim/tests/step_control_accuracy.rs allow, and a divisor of the
+    /// default output period.
+    pub const RECOMMENDED_COARSE_DT_SECS: f64 = 5e-3;
     /// MODEL.md §6.
     pub const DEFAULT_OUTPUT_RATE_HZ: f64 = 100.0;
 

@@ -128,6 +128,20 @@ impl RouteFollower {
         to_corner_m > reach_m && (2.0 * deceleration * left_m).sqrt() > self.walking_speed_m_s
     }
 
+    /// The walking speed, m/s.
+    pub fn walking_speed_m_s(&self) -> f64 {
+        self.walking_speed_m_s
+    }
+
+    /// Whether the reference reaches a waypoint, where its direction
+    /// changes at once, within `reach_m` along the route (step control,
+    /// docs/step-control.md). The goal is not one: there it has slowed to
+    /// rest.
+    pub fn corner_within(&self, reach_m: f64) -> bool {
+        let next = self.segment + 1;
+        next + 1 < self.points_m.len() && self.position_m.distance(self.points_m[next]) <= reach_m
+    }
+
     /// Advances the reference by one step of `dt_secs` and returns it.
     ///
     /// `cop_m` is the operator's current CoP: the reference does not move while

@@ -41,41 +41,75 @@ impl SimOperator {
         drift(&mut self.state, ctx.dt_secs);
     }
 
-    /// One step of Heun's method (the explicit trapezoidal rule) over a
-    /// coarse step without contact (docs/step-control.md). Its error is of
-    /// second order in the step: at 1e-3 s well below the first-order error
-    /// of semi-implicit Euler at the contact step, so the coarse steps do not
-    /// carry an error into the contacts and falls that follow them.
-    pub(super) fn integrate_coarse(&mut self, ctx: &StepContext, floor_end_m_s2: DVec3) {
+    /// One step of the classical fourth-order Runge-Kutta method over a
+    /// coarse step without contact (docs/step-control.md): four evaluations
+    /// of the equations, at the start, twice at the middle and at the end,
+    /// with the floor's acceleration at each (records are linear between
+    /// samples, MODEL.md §5) and the reference moved on at its speed.
+    ///
+    /// Its error is of fourth order in the step: at 5e-3 s, where the
+    /// fastest closed-loop pole (about 33 s⁻¹, MODEL.md §3.1) gives
+    /// `h·λ ≈ 0.17`, far below the first-order error of semi-implicit Euler
+    /// at the contact step, and below Heun's method at 1e-3 s, which it
+    /// replaced: two evaluations per millisecond became 0.8, and a fifth as
+    /// many windows.
+    pub(super) fn integrate_coarse(&mut self, ctx: &StepContext, floor_mid_m_s2: DVec3, floor_end_m_s2: DVec3) {
         let h = ctx.dt_secs;
         let none = [[0.0; 3]; 2];
         let start = self.state.clone();
-        let r0 = self.rates(ctx, &start, &self.trig, &self.reference, ctx.floor_m_s2, &none);
-        // The predictor, explicit Euler: positions with the old velocities.
-        let mut end = start.clone();
-        drift(&mut end, h);
-        kick(&mut end, &r0, h);
-        // The reference moves on at its speed over the step.
-        let reference = RouteReference {
-            position_m: self.reference.position_m + self.reference.velocity_m_s * h,
+        let reference_at = |t: f64| RouteReference {
+            position_m: self.reference.position_m + self.reference.velocity_m_s * t,
             velocity_m_s: self.reference.velocity_m_s,
         };
-        // The heading turns only between steps, so `end` keeps this one's axes.
-        let mut end_trig = self.trig;
-        end_trig.update(&end);
-        let r1 = self.rates(ctx, &end, &end_trig, &reference, floor_end_m_s2, &none);
-        self.control = r0.control;
-        let half = 0.5 * h;
-        self.state.cop_m = start.cop_m + (start.cop_velocity_m_s + end.cop_velocity_m_s) * half;
-        self.state.cop_velocity_m_s = start.cop_velocity_m_s + (r0.cop_m_s2 + r1.cop_m_s2) * half;
+        let mid_reference = reference_at(0.5 * h);
+        let r1 = self.rates(ctx, &start, &self.trig, &self.reference, ctx.floor_m_s2, &none);
+        // The heading turns only between steps, so every stage keeps its axes.
+        let mut trig = self.trig;
+        let y2 = stage(&start, &start, &r1, 0.5 * h);
+        trig.update(&y2);
+        let r2 = self.rates(ctx, &y2, &trig, &mid_reference, floor_mid_m_s2, &none);
+        let y3 = stage(&start, &y2, &r2, 0.5 * h);
+        trig.update(&y3);
+        let r3 = self.rates(ctx, &y3, &trig, &mid_reference, floor_mid_m_s2, &none);
+        let y4 = stage(&start, &y3, &r3, h);
+        trig.update(&y4);
+        let r4 = self.rates(ctx, &y4, &trig, &reference_at(h), floor_end_m_s2, &none);
+        self.control = r1.control;
+        let w = h / 6.0;
+        let sum = |a: f64, b: f64, c: f64, d: f64| (a + 2.0 * (b + c) + d) * w;
+        let v = |y: &OperatorState| y.cop_velocity_m_s;
+        let st = &mut self.state;
+        st.cop_m = start.cop_m + (v(&start) + 2.0 * (v(&y2) + v(&y3)) + v(&y4)) * w;
+        st.cop_velocity_m_s =
+            start.cop_velocity_m_s + (r1.cop_m_s2 + 2.0 * (r2.cop_m_s2 + r3.cop_m_s2) + r4.cop_m_s2) * w;
         for plane in Plane::ALL {
             let i = plane.index();
-            let (s, e) = (*start.plane(plane), *end.plane(plane));
-            let p = self.state.plane_mut(plane);
-            p.theta1_rad = s.theta1_rad + (s.theta1_rate_rad_s + e.theta1_rate_rad_s) * half;
-            p.theta2_rad = s.theta2_rad + (s.theta2_rate_rad_s + e.theta2_rate_rad_s) * half;
-            p.theta1_rate_rad_s = s.theta1_rate_rad_s + (r0.angular_rad_s2[i][0] + r1.angular_rad_s2[i][0]) * half;
-            p.theta2_rate_rad_s = s.theta2_rate_rad_s + (r0.angular_rad_s2[i][1] + r1.angular_rad_s2[i][1]) * half;
+            let [s, a, b, c] = [&start, &y2, &y3, &y4].map(|y| *y.plane(plane));
+            let p = st.plane_mut(plane);
+            p.theta1_rad = s.theta1_rad
+                + sum(
+                    s.theta1_rate_rad_s,
+                    a.theta1_rate_rad_s,
+                    b.theta1_rate_rad_s,
+                    c.theta1_rate_rad_s,
+                );
+            p.theta2_rad = s.theta2_rad
+                + sum(
+                    s.theta2_rate_rad_s,
+                    a.theta2_rate_rad_s,
+                    b.theta2_rate_rad_s,
+                    c.theta2_rate_rad_s,
+                );
+            let acc = |k: usize| {
+                sum(
+                    r1.angular_rad_s2[i][k],
+                    r2.angular_rad_s2[i][k],
+                    r3.angular_rad_s2[i][k],
+                    r4.angular_rad_s2[i][k],
+                )
+            };
+            p.theta1_rate_rad_s = s.theta1_rate_rad_s + acc(0);
+            p.theta2_rate_rad_s = s.theta2_rate_rad_s + acc(1);
         }
     }
 
@@ -83,7 +117,7 @@ impl SimOperator {
     ///
     /// Semi-implicit Euler is leapfrog in disguise: after a contact step the
     /// positions are at the step's end but the velocities half a step before
-    /// it. Heun's method takes both at the same instant. So a coarse step
+    /// it. Runge-Kutta takes both at the same instant. So a coarse step
     /// after contact steps first moves the velocities on by half a contact
     /// step, and a contact step after a coarse one moves them back; left out,
     /// each switch would be an error of the order of the contact step.
@@ -167,6 +201,23 @@ impl SimOperator {
         }
         rates
     }
+}
+
+/// A Runge-Kutta stage: `start` moved on by `secs` at the velocities of
+/// `slope` and the accelerations `rates`.
+fn stage(start: &OperatorState, slope: &OperatorState, rates: &Rates, secs: f64) -> OperatorState {
+    let mut y = start.clone();
+    y.cop_m += slope.cop_velocity_m_s * secs;
+    y.cop_velocity_m_s += rates.cop_m_s2 * secs;
+    for plane in Plane::ALL {
+        let (v, [a1, a2]) = (*slope.plane(plane), rates.angular_rad_s2[plane.index()]);
+        let p = y.plane_mut(plane);
+        p.theta1_rad += v.theta1_rate_rad_s * secs;
+        p.theta2_rad += v.theta2_rate_rad_s * secs;
+        p.theta1_rate_rad_s += a1 * secs;
+        p.theta2_rate_rad_s += a2 * secs;
+    }
+    y
 }
 
 /// Moves every velocity on by `secs` at the accelerations `rates`.
