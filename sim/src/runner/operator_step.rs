@@ -7,4 +7,8 @@ pub(crate) enum OperatorStep {
     Fine,
     /// By the coarse step, to the end of the window.
     Coarse,
+    /// By every contact step of the window at once, without contact forces:
+    /// at the contact step for an event of its own, with nothing in reach
+    /// (docs/step-control.md).
+    Alone,
 }

@@ -255,6 +255,19 @@ impl RunTracker {
         }
     }
 
+    /// Where each operator's head started, m.
+    pub(crate) fn head_start_m(&self) -> &[DVec2] {
+        &self.head_start_m
+    }
+
+    /// A head displacement of operator `i` within a step, m.
+    pub(crate) fn note_head_displacement(&mut self, i: usize, displacement_m: f64) {
+        let summary = &mut self.operators[i];
+        if displacement_m > summary.peak_head_displacement_m {
+            summary.peak_head_displacement_m = displacement_m;
+        }
+    }
+
     fn push(&mut self, event: Event, sink: &mut dyn FrameSink) {
         sink.event(&event);
         self.events.push(event);

@@ -15,6 +15,49 @@ use crate::obstacle::ObstacleSet;
 use crate::operator::ParticleKind;
 use crate::scenario::ResolvedScenario;
 
+/// What one operator did in one call of [`Simulation::step`]: its events,
+/// each with the contact step of the window it came in, and for an operator
+/// alone in its window (docs/step-control.md), how far its head went.
+#[derive(Clone, Copy, Debug, Default)]
+struct Advanced {
+    events: [(u64, StepEvents); Self::MOST_EVENTS],
+    len: usize,
+    head_peak_m: f64,
+}
+
+impl Advanced {
+    /// Walking start, goal and fall: an operator alone in a window cannot
+    /// land, so it has at most these three steps with events.
+    const MOST_EVENTS: usize = 3;
+
+    fn clear(&mut self) {
+        self.len = 0;
+        self.head_peak_m = 0.0;
+    }
+
+    /// Keeps the events of the `k`-th contact step of the window, if any.
+    fn push(&mut self, k: u64, events: StepEvents) {
+        if events == StepEvents::default() {
+            return;
+        }
+        if self.len < Self::MOST_EVENTS {
+            self.events[self.len] = (k, events);
+            self.len += 1;
+        } else {
+            // Not reached (see MOST_EVENTS); kept rather than lost.
+            let last = &mut self.events[Self::MOST_EVENTS - 1].1;
+            last.walking_started |= events.walking_started;
+            last.reached_goal |= events.reached_goal;
+            last.fell = last.fell.or(events.fell);
+            last.down = last.down.or(events.down);
+        }
+    }
+
+    fn events(&self) -> &[(u64, StepEvents)] {
+        &self.events[..self.len]
+    }
+}
+
 /// A running scenario: every operator, the contacts between them and the
 /// floor's motion, advanced by semi-implicit Euler (MODEL.md §6).
 ///
@@ -40,7 +83,7 @@ pub struct Simulation {
     tracker: RunTracker,
     observers: Vec<Box<dyn MetricObserver>>,
     frame: Frame,
-    step_events: Vec<StepEvents>,
+    advanced: Vec<Advanced>,
     floor_touches: Vec<Option<ParticleKind>>,
     floor_touched: Vec<usize>,
     control: StepControl,
@@ -93,7 +136,7 @@ impl Simulation {
             observers: vec![Box::new(injury)],
             contacts: ContactSet::new(scenario.scenario.contact.clone()),
             obstacles: scenario.obstacles.clone(),
-            step_events: vec![StepEvents::default(); operators.len()],
+            advanced: vec![Advanced::default(); operators.len()],
             floor_touches: Vec::new(),
             floor_touched: Vec::new(),
             control: StepControl::new(operators.len(), steps_per_coarse),
@@ -280,56 +323,91 @@ impl Simulation {
         } else {
             self.control.fine_count()
         };
-        self.operator_steps += advancing as u64;
-        self.advance_operators(&fine_ctx, &coarse_ctx, advancing);
+        // An operator alone takes every contact step of the window now.
+        let alone = if choosing { self.control.alone_count() } else { 0 };
+        self.operator_steps += (advancing + alone * (window_steps as usize - 1)) as u64;
         let start = self.step;
+        self.advance_operators(&fine_ctx, &coarse_ctx, advancing, start, window_steps);
         self.step += if jump { window_steps } else { 1 };
         let after = self.time_secs();
         let after_coarse = (start + window_steps) as f64 * dt;
-        for (i, events) in self.step_events.iter().enumerate() {
-            if *events != StepEvents::default() {
-                let end = match self.control.plan()[i] {
-                    OperatorStep::Coarse => after_coarse,
-                    OperatorStep::Fine | OperatorStep::Skip => after,
-                };
-                self.at_rest += usize::from(events.down.is_some());
+        let plan = self.control.plan();
+        for (i, advanced) in self.advanced.iter().enumerate() {
+            if plan[i] == OperatorStep::Alone {
+                self.tracker.note_head_displacement(i, advanced.head_peak_m);
+            }
+            for &(k, events) in advanced.events() {
                 // Walking starts and floor touches happen at the start of the
                 // step, the rest at its end.
-                self.tracker.operator_events(i, events, time_secs, end, sink);
+                let (from, to) = match plan[i] {
+                    OperatorStep::Coarse => (time_secs, after_coarse),
+                    OperatorStep::Fine | OperatorStep::Skip => (time_secs, after),
+                    OperatorStep::Alone => ((start + k) as f64 * dt, (start + k + 1) as f64 * dt),
+                };
+                self.at_rest += usize::from(events.down.is_some());
+                self.tracker.operator_events(i, &events, from, to, sink);
             }
         }
-        self.tracker.after_step(&self.operators, self.control.plan(), after);
+        self.tracker.after_step(&self.operators, plan, after);
         if choosing {
             self.control.plan_inside_window();
         }
     }
 
-    /// Advances every operator as the step control's plan says.
-    fn advance_operators(&mut self, fine_ctx: &StepContext, coarse_ctx: &StepContext, advancing: usize) {
+    /// Advances every operator as the step control's plan says, from step
+    /// `start`, in a window of `window_steps` contact steps.
+    fn advance_operators(
+        &mut self,
+        fine_ctx: &StepContext,
+        coarse_ctx: &StepContext,
+        advancing: usize,
+        start: u64,
+        window_steps: u64,
+    ) {
         let forces = &self.forces;
         let touches = &self.floor_touches;
         let plan = self.control.plan();
+        let ground = &self.scenario.ground_motion;
+        let head_start_m = self.tracker.head_start_m();
+        let dt = fine_ctx.dt_secs;
         // Each operator refreshes its own contact body, on its own thread.
-        let advance = |(i, ((op, events), body)): (usize, ((&mut SimOperator, &mut StepEvents), &mut ContactBody))| {
+        let advance = |(i, ((op, advanced), body)): (usize, ((&mut SimOperator, &mut Advanced), &mut ContactBody))| {
+            advanced.clear();
             let ctx = match plan[i] {
-                OperatorStep::Skip => {
-                    *events = StepEvents::default();
-                    return;
-                }
+                OperatorStep::Skip => return,
                 OperatorStep::Fine => fine_ctx,
                 OperatorStep::Coarse => coarse_ctx,
+                OperatorStep::Alone => {
+                    // Every contact step of the window, as the steps of the
+                    // whole scenario would take them, without contact forces
+                    // (nothing is in reach) and without floor touches.
+                    let none = [DVec3::ZERO; 3];
+                    for k in 0..window_steps {
+                        let time_secs = (start + k) as f64 * dt;
+                        let ctx = StepContext {
+                            time_secs,
+                            floor_m_s2: ground.acceleration_at(time_secs),
+                            ..*fine_ctx
+                        };
+                        advanced.push(k, op.advance(&ctx, &none, None));
+                        let head = op.geometry.position(ParticleKind::Head).truncate();
+                        advanced.head_peak_m = advanced.head_peak_m.max(head.distance(head_start_m[i]));
+                    }
+                    *body = op.contact_body();
+                    return;
+                }
             };
-            *events = op.advance(ctx, &forces.applied_n[i], touches[i]);
+            advanced.push(0, op.advance(ctx, &forces.applied_n[i], touches[i]));
             *body = op.contact_body();
         };
         if self.parallel_with(self.threads(), advancing) {
             let operators = &mut self.operators;
-            let step_events = &mut self.step_events;
+            let advanced = &mut self.advanced;
             let bodies = &mut self.bodies;
             let mut parallel = || {
                 operators
                     .par_iter_mut()
-                    .zip(step_events.par_iter_mut())
+                    .zip(advanced.par_iter_mut())
                     .zip(bodies.par_iter_mut())
                     .enumerate()
                     .for_each(advance)
@@ -341,7 +419,7 @@ impl Simulation {
         } else {
             self.operators
                 .iter_mut()
-                .zip(self.step_events.iter_mut())
+                .zip(self.advanced.iter_mut())
                 .zip(self.bodies.iter_mut())
                 .enumerate()
                 .for_each(advance);

@@ -4,7 +4,7 @@ use super::SimOperator;
 use super::operator_step::OperatorStep;
 use crate::contact::{ContactBody, ContactSet};
 use crate::obstacle::ObstacleSet;
-use crate::operator::OperatorMode;
+use crate::operator::{OperatorMode, ParticleKind};
 
 /// Step control (docs/step-control.md): time is cut into windows of one
 /// coarse step. At the start of each window, an operator that could touch
@@ -18,6 +18,7 @@ use crate::operator::OperatorMode;
 pub(crate) struct StepControl {
     steps_per_coarse: u64,
     fine: Vec<bool>,
+    near: Vec<bool>,
     participants: Vec<bool>,
     reach_m: Vec<[f64; 3]>,
     plan: Vec<OperatorStep>,
@@ -55,6 +56,7 @@ impl StepControl {
         Self {
             steps_per_coarse: steps_per_coarse.max(1),
             fine: vec![true; operators],
+            near: vec![false; operators],
             participants: vec![true; operators],
             reach_m: vec![[0.0; 3]; operators],
             plan: vec![OperatorStep::Fine; operators],
@@ -88,7 +90,8 @@ impl StepControl {
         &self.plan
     }
 
-    /// How many operators take the contact step in this window.
+    /// How many operators take the contact step in this window with the
+    /// others, step by step.
     pub(crate) fn fine_count(&self) -> usize {
         self.fine_count
     }
@@ -137,20 +140,33 @@ impl StepControl {
                 .zip(self.fine.iter_mut().zip(self.reach_m.iter_mut()))
                 .for_each(own);
         }
-        contacts.mark_near(bodies, obstacles, &self.reach_m, &mut self.fine);
+        self.near.iter_mut().for_each(|n| *n = false);
+        contacts.mark_near(bodies, obstacles, &self.reach_m, &mut self.near);
         self.fine_count = 0;
         for (i, op) in operators.iter().enumerate() {
             let down = op.state.mode == OperatorMode::Down;
+            // An operator at the contact step for an event of its own, that
+            // nothing can touch through the window, takes all its contact
+            // steps at once: no other body, obstacle or the floor is within
+            // its reach, so each one's contact forces would be zero.
+            let alone = self.fine[i] && !self.near[i] && clear_of_the_floor(&bodies[i], &self.reach_m[i]);
             // A body at rest does not move: it only needs its contacts found.
-            self.fine[i] &= !down;
+            self.fine[i] = (self.fine[i] || self.near[i]) && !down && !alone;
             self.participants[i] = self.fine[i] || down;
             self.plan[i] = if self.fine[i] {
                 OperatorStep::Fine
+            } else if alone {
+                OperatorStep::Alone
             } else {
                 OperatorStep::Coarse
             };
             self.fine_count += usize::from(self.fine[i]);
         }
+    }
+
+    /// How many operators take every contact step of this window at once.
+    pub(crate) fn alone_count(&self) -> usize {
+        self.plan.iter().filter(|p| **p == OperatorStep::Alone).count()
     }
 
     /// Inside a window: only the operators at the contact step advance.
@@ -159,4 +175,14 @@ impl StepControl {
             *plan = if fine { OperatorStep::Fine } else { OperatorStep::Skip };
         }
     }
+}
+
+/// Whether none of a body's head and hip can reach the floor within its
+/// reaches (MODEL.md §3.4: only a falling body has floor contacts, and the
+/// feet stand on it by construction).
+fn clear_of_the_floor(body: &ContactBody, reach_m: &[f64; 3]) -> bool {
+    [ParticleKind::Head, ParticleKind::Hip].iter().all(|kind| {
+        let k = kind.index();
+        body.position_m[k].z - body.radius_m[k] > reach_m[k]
+    })
 }
