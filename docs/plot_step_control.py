@@ -2,8 +2,8 @@
 
     python3 docs/plot_step_control.py [QUAKESWAY_BINARY]
 
-Runs scenarios/case-b.ron as shipped (step control, coarse_dt_secs 1e-3 s)
-and with coarse_dt_secs None (the fixed 1e-4 s step), both written at 1 kHz,
+Runs scenarios/case-b.ron as shipped (step control, coarse_dt_secs 5e-3 s)
+and with coarse_dt_secs None (the fixed 1e-4 s step), both written at 200 Hz,
 and plots model 1's forward-backward hip force from both, and their
 difference, to docs/step-control.png.
 """
@@ -25,7 +25,7 @@ BINARY = sys.argv[1] if len(sys.argv) > 1 else str(ROOT / "target/release/quakes
 
 
 def run(scenario: pathlib.Path, out: pathlib.Path) -> dict[float, float]:
-    # Written at 1 kHz, once per coarse step.
+    # Written at 200 Hz, once per coarse step.
     subprocess.run([BINARY, "run", str(scenario), "--out", str(out), "-q"], check=True)
     forces = {}
     with open(out / "timeseries.csv", newline="") as f:
@@ -39,9 +39,9 @@ def main() -> None:
     with tempfile.TemporaryDirectory() as tmp:
         tmp = pathlib.Path(tmp)
         results = {}
-        for name, coarse in [("step control (1e-3 s)", "Some(0.001)"), ("fixed step (1e-4 s)", "None")]:
-            variant = re.sub(r"coarse_dt_secs: Some\(0\.001\)", f"coarse_dt_secs: {coarse}", text)
-            variant = variant.replace("Scenario(", "Scenario(\n    output_rate_hz: 1000.0,", 1)
+        for name, coarse in [("step control (5e-3 s)", "Some(0.005)"), ("fixed step (1e-4 s)", "None")]:
+            variant = re.sub(r"coarse_dt_secs: Some\(0\.005\)", f"coarse_dt_secs: {coarse}", text)
+            variant = variant.replace("Scenario(", "Scenario(\n    output_rate_hz: 200.0,", 1)
             variant = variant.replace('File("../layouts/', f'File("{ROOT}/layouts/')
             path = tmp / f"{len(results)}.ron"
             path.write_text(variant)

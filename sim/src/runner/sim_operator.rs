@@ -271,7 +271,18 @@ impl SimOperator {
         if self.state.mode == OperatorMode::Walking {
             for _ in 0..route_steps {
                 self.reference = self.route.advance(dt, self.state.cop_m, self.body.sagittal.step_out_m);
-                if let Some(target) = self.route.heading_target_rad() {
+                // Already facing the target: the turn below would add exactly
+                // zero (-0.0 aside, which `+ 0.0` would make +0.0), so it is
+                // skipped. A walker in the crowd asks this at every contact
+                // step of its route, and the remainder in the turn was a
+                // twentieth of the crowd's instructions (BENCHMARKS.md).
+                let facing = |target: f64| {
+                    target.to_bits() == self.state.heading_rad.to_bits()
+                        && self.state.heading_rad.to_bits() != (-0.0_f64).to_bits()
+                };
+                if let Some(target) = self.route.heading_target_rad()
+                    && !facing(target)
+                {
                     let max_turn = self.body.max_turn_rate_deg_per_s.to_radians() * dt;
                     let error = heading_error_rad(target, self.state.heading_rad);
                     self.state.heading_rad += error.clamp(-max_turn, max_turn);
