@@ -30,14 +30,17 @@ pub struct StepContext {
     pub formulation: ContactFormulation,
     /// Which kinetic energy the equations come from (MODEL.md §2.1).
     pub kinetic_energy: KineticEnergy,
-    /// A coarse step of step control (docs/step-control.md), taken by Heun's
-    /// method; `None` for a contact step, by semi-implicit Euler.
+    /// A coarse step of step control (docs/step-control.md), taken by the
+    /// fourth-order Runge-Kutta method; `None` for a contact step, by
+    /// semi-implicit Euler.
     pub coarse: Option<CoarseStep>,
 }
 
 /// What a coarse step of step control needs beyond a contact step's context.
 #[derive(Clone, Copy, Debug)]
 pub struct CoarseStep {
+    /// Floor acceleration at the middle of the step, m/s², floor frame.
+    pub floor_mid_m_s2: DVec3,
     /// Floor acceleration at the end of the step, m/s², floor frame.
     pub floor_end_m_s2: DVec3,
     /// How many contact steps it stands for: the route is followed at the
@@ -101,6 +104,9 @@ pub struct SimOperator {
 impl SimOperator {
     /// How close the CoP must come to the goal to have reached it, m.
     pub const GOAL_TOLERANCE_M: f64 = 0.1;
+    /// A heading this close to its target has finished turning, rad: the
+    /// last turn step lands on the target only to rounding.
+    pub const TURN_EPSILON_RAD: f64 = 1e-9;
     /// MODEL.md §3.4: a fallen body is at rest once its head and hip have
     /// both been slower than this, m/s, for [`Self::REST_HOLD_SECS`] ...
     pub const REST_SPEED_M_S: f64 = 0.05;
@@ -177,6 +183,13 @@ impl SimOperator {
         self.geometry = ParticleKinematics::of(&ParticleGeometry::with_trig(&self.body, &self.state, &self.trig));
     }
 
+    /// A floor-frame vector in this operator's body frame (forward, left,
+    /// up), from the heading's sine and cosine kept since it last changed:
+    /// contact peaks and frames ask for it per contact and per step.
+    pub fn to_body_frame(&self, v: DVec3) -> DVec3 {
+        self.trig.to_body_frame(&self.state, v)
+    }
+
     /// What the contact search needs to know about this operator.
     pub fn contact_body(&self) -> ContactBody {
         let b = &self.body;
@@ -235,7 +248,7 @@ impl SimOperator {
                 if !self.after_coarse_step {
                     self.shift_velocities(ctx, 0.5 * contact_dt);
                 }
-                self.integrate_coarse(ctx, coarse.floor_end_m_s2);
+                self.integrate_coarse(ctx, coarse.floor_mid_m_s2, coarse.floor_end_m_s2);
                 self.after_coarse_step = true;
                 // A reference moving at a steady speed along a straight line
                 // needs no contact steps; one speeding up or slowing down or
@@ -258,11 +271,20 @@ impl SimOperator {
         if self.state.mode == OperatorMode::Walking {
             for _ in 0..route_steps {
                 self.reference = self.route.advance(dt, self.state.cop_m, self.body.sagittal.step_out_m);
-                if let Some(target) = self.route.heading_target_rad() {
+                // Already facing the target: the turn below would add exactly
+                // zero (-0.0 aside, which `+ 0.0` would make +0.0), so it is
+                // skipped. A walker in the crowd asks this at every contact
+                // step of its route, and the remainder in the turn was a
+                // twentieth of the crowd's instructions (BENCHMARKS.md).
+                let facing = |target: f64| {
+                    target.to_bits() == self.state.heading_rad.to_bits()
+                        && self.state.heading_rad.to_bits() != (-0.0_f64).to_bits()
+                };
+                if let Some(target) = self.route.heading_target_rad()
+                    && !facing(target)
+                {
                     let max_turn = self.body.max_turn_rate_deg_per_s.to_radians() * dt;
-                    let error = (target - self.state.heading_rad + std::f64::consts::PI)
-                        .rem_euclid(std::f64::consts::TAU)
-                        - std::f64::consts::PI;
+                    let error = heading_error_rad(target, self.state.heading_rad);
                     self.state.heading_rad += error.clamp(-max_turn, max_turn);
                 }
             }
@@ -282,7 +304,7 @@ impl SimOperator {
             self.state.mode = OperatorMode::Falling;
             self.control = [ControlOutput::default(); 2];
             let lean = self.geometry.position(ParticleKind::Head) - self.geometry.position(ParticleKind::Foot);
-            let body = self.state.to_body_frame(lean);
+            let body = self.to_body_frame(lean);
             let deg = body.y.atan2(body.x).to_degrees();
             events.fell = Some((FallDirection::from_deg(deg), deg));
         }
@@ -333,8 +355,8 @@ impl SimOperator {
                 || p.theta2_rad.abs() + grow * p.theta2_rate_rad_s.abs() > limit
         });
         // MODEL.md §3.3: the cart force is cut off the moment the CoP leads
-        // its reference by the step-out limit. Heun's method would smear that
-        // switch over a whole coarse step.
+        // its reference by the step-out limit. A coarse step would smear that
+        // switch over its whole length.
         let steps_out = [
             (self.trig.forward, &self.body.sagittal),
             (self.trig.left(), &self.body.frontal),
@@ -357,7 +379,19 @@ impl SimOperator {
         let head_vz = self.geometry.velocity_m_s[ParticleKind::Head.index()].z;
         let lowest = head_z - grow * head_vz.abs() - StepControl::DISTANCE_MARGIN_M;
         let sinks = !(lowest >= self.fall_head_height_m());
-        sets_off || arrives || tilts || steps_out || saturates || sinks
+        // MODEL.md §3.2: at a waypoint the reference turns at once, and the
+        // heading then turns towards it at its rate. A coarse step holds the
+        // reference's direction and the planes' axes through the window, an
+        // error of the order of the step (on the evacuation's corners, a hip
+        // 1.5 mm off at 5 ms and 0.3 mm at 1 ms: a contact 1.8 ms late).
+        let turns = self.state.mode == OperatorMode::Walking
+            && (self
+                .route
+                .corner_within(grow * self.route.walking_speed_m_s() + StepControl::DISTANCE_MARGIN_M)
+                || self.route.heading_target_rad().is_some_and(|target| {
+                    heading_error_rad(target, self.state.heading_rad).abs() > Self::TURN_EPSILON_RAD
+                }));
+        sets_off || arrives || tilts || steps_out || saturates || sinks || turns
     }
 
     /// MODEL.md §3.4: the head height below which the body has fallen, m.
@@ -377,4 +411,9 @@ impl SimOperator {
         let low = !(head_z >= self.fall_head_height_m());
         tilted || low
     }
+}
+
+/// How far the heading must turn to face `target_rad`, rad, in [−π, π).
+fn heading_error_rad(target_rad: f64, heading_rad: f64) -> f64 {
+    (target_rad - heading_rad + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU) - std::f64::consts::PI
 }

@@ -1,8 +1,10 @@
+use rayon::prelude::*;
+
 use super::SimOperator;
 use super::operator_step::OperatorStep;
 use crate::contact::{ContactBody, ContactSet};
 use crate::obstacle::ObstacleSet;
-use crate::operator::OperatorMode;
+use crate::operator::{OperatorMode, ParticleKind};
 
 /// Step control (docs/step-control.md): time is cut into windows of one
 /// coarse step. At the start of each window, an operator that could touch
@@ -16,6 +18,7 @@ use crate::operator::OperatorMode;
 pub(crate) struct StepControl {
     steps_per_coarse: u64,
     fine: Vec<bool>,
+    near: Vec<bool>,
     participants: Vec<bool>,
     reach_m: Vec<[f64; 3]>,
     plan: Vec<OperatorStep>,
@@ -44,7 +47,7 @@ impl StepControl {
     pub(crate) const FALL_WATCH_FRACTION: f64 = 0.25;
     /// A body whose balance control is past this fraction of its force or
     /// torque limit (MODEL.md §3.1) takes the contact step: a clamp is a kink
-    /// that Heun's method steps over.
+    /// that a coarse step steps over.
     pub(crate) const SATURATION_WATCH_FRACTION: f64 = 0.9;
 
     /// Step control for `operators` operators, with `steps_per_coarse`
@@ -53,6 +56,7 @@ impl StepControl {
         Self {
             steps_per_coarse: steps_per_coarse.max(1),
             fine: vec![true; operators],
+            near: vec![false; operators],
             participants: vec![true; operators],
             reach_m: vec![[0.0; 3]; operators],
             plan: vec![OperatorStep::Fine; operators],
@@ -86,13 +90,15 @@ impl StepControl {
         &self.plan
     }
 
-    /// How many operators take the contact step in this window.
+    /// How many operators take the contact step in this window with the
+    /// others, step by step.
     pub(crate) fn fine_count(&self) -> usize {
         self.fine_count
     }
 
     /// Chooses, at the start of a window of `window_secs`, which operators
-    /// take the contact step through it, from the state at `time_secs`.
+    /// take the contact step through it, from the state at `time_secs`;
+    /// `parallel` on the current rayon pool.
     pub(crate) fn choose(
         &mut self,
         operators: &[SimOperator],
@@ -102,15 +108,16 @@ impl StepControl {
         time_secs: f64,
         window_secs: f64,
         walk_trigger_secs: Option<f64>,
+        parallel: bool,
     ) {
         let h = window_secs;
-        for (i, op) in operators.iter().enumerate() {
-            self.fine[i] = match op.state.mode {
+        let own = |(op, (fine, reach)): (&SimOperator, (&mut bool, &mut [f64; 3]))| {
+            *fine = match op.state.mode {
                 OperatorMode::Falling => true,
                 OperatorMode::Down => false,
                 OperatorMode::Standing | OperatorMode::Walking => op.near_event(time_secs, h, walk_trigger_secs),
             };
-            self.reach_m[i] = match op.state.mode {
+            *reach = match op.state.mode {
                 OperatorMode::Down => [0.0; 3],
                 _ => op.geometry.velocity_m_s.map(|v| {
                     Self::SPEED_SAFETY * v.length() * h
@@ -118,21 +125,48 @@ impl StepControl {
                         + Self::DISTANCE_MARGIN_M
                 }),
             };
+        };
+        // Each operator's own part of the choice reads only its own state, so
+        // it is the same on any thread; in a crowd it is a serial pass over
+        // every operator at every window start otherwise.
+        if parallel {
+            operators
+                .par_iter()
+                .zip(self.fine.par_iter_mut().zip(self.reach_m.par_iter_mut()))
+                .for_each(own);
+        } else {
+            operators
+                .iter()
+                .zip(self.fine.iter_mut().zip(self.reach_m.iter_mut()))
+                .for_each(own);
         }
-        contacts.mark_near(bodies, obstacles, &self.reach_m, &mut self.fine);
+        self.near.iter_mut().for_each(|n| *n = false);
+        contacts.mark_near(bodies, obstacles, &self.reach_m, &mut self.near);
         self.fine_count = 0;
         for (i, op) in operators.iter().enumerate() {
             let down = op.state.mode == OperatorMode::Down;
+            // An operator at the contact step for an event of its own, that
+            // nothing can touch through the window, takes all its contact
+            // steps at once: no other body, obstacle or the floor is within
+            // its reach, so each one's contact forces would be zero.
+            let alone = self.fine[i] && !self.near[i] && clear_of_the_floor(&bodies[i], &self.reach_m[i]);
             // A body at rest does not move: it only needs its contacts found.
-            self.fine[i] &= !down;
+            self.fine[i] = (self.fine[i] || self.near[i]) && !down && !alone;
             self.participants[i] = self.fine[i] || down;
             self.plan[i] = if self.fine[i] {
                 OperatorStep::Fine
+            } else if alone {
+                OperatorStep::Alone
             } else {
                 OperatorStep::Coarse
             };
             self.fine_count += usize::from(self.fine[i]);
         }
+    }
+
+    /// How many operators take every contact step of this window at once.
+    pub(crate) fn alone_count(&self) -> usize {
+        self.plan.iter().filter(|p| **p == OperatorStep::Alone).count()
     }
 
     /// Inside a window: only the operators at the contact step advance.
@@ -141,4 +175,14 @@ impl StepControl {
             *plan = if fine { OperatorStep::Fine } else { OperatorStep::Skip };
         }
     }
+}
+
+/// Whether none of a body's head and hip can reach the floor within its
+/// reaches (MODEL.md §3.4: only a falling body has floor contacts, and the
+/// feet stand on it by construction).
+fn clear_of_the_floor(body: &ContactBody, reach_m: &[f64; 3]) -> bool {
+    [ParticleKind::Head, ParticleKind::Hip].iter().all(|kind| {
+        let k = kind.index();
+        body.position_m[k].z - body.radius_m[k] > reach_m[k]
+    })
 }
