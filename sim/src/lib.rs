@@ -14,4 +14,5 @@ pub mod obstacle;
 pub mod operator;
 pub mod runner;
 pub mod scenario;
+pub mod study;
 pub mod walking;

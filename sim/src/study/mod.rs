@@ -1,0 +1,43 @@
+//! Risk studies: the study file, its validation, the stable list of cases it expands to, and lognormal fragility fits.
+
+mod case_plan;
+mod distribution;
+mod fit_error;
+mod fragility_fit;
+mod gait;
+mod grid_point;
+mod heading_variation;
+mod level_count;
+mod levels;
+mod motion_case;
+mod normal;
+mod operator_coordinates;
+mod plan_check;
+mod plan_variations;
+mod position_grid;
+mod stature_distribution;
+mod study_case;
+mod study_error;
+mod study_motion;
+mod study_spec;
+mod variations;
+
+pub use case_plan::CasePlan;
+pub use distribution::{Distribution, DrawStream};
+pub use fit_error::FitError;
+pub use fragility_fit::{LognormalFragility, fit_lognormal};
+pub use gait::Gait;
+pub use grid_point::GridPoint;
+pub use heading_variation::HeadingVariation;
+pub use level_count::LevelCount;
+pub use levels::{LevelMeasure, Levels};
+pub use motion_case::MotionCase;
+pub use normal::{normal_cdf, normal_quantile};
+pub use operator_coordinates::OperatorCoordinates;
+pub use position_grid::PositionGrid;
+pub use stature_distribution::StatureDistribution;
+pub use study_case::StudyCase;
+pub use study_error::StudyError;
+pub use study_motion::StudyMotion;
+pub use study_spec::Study;
+pub use variations::Variations;
