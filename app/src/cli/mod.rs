@@ -1,16 +1,19 @@
-//! The headless command line: `run`, `view`, `check`, `motion`, `schema` and `bench`.
+//! The headless command line: `run`, `view`, `check`, `motion`, `schema`, `bench` and `study`.
 
 mod bench;
 mod check_command;
 mod motion_command;
 mod run_command;
+mod scenario_run;
 mod schema_command;
+pub mod study;
 mod view_command;
 
 use std::path::PathBuf;
 
 use quakesway_sim::ground_motion::GroundMotionError;
 use quakesway_sim::scenario::ScenarioError;
+use quakesway_sim::study::StudyError;
 
 /// Command-line arguments.
 #[derive(Debug, clap::Parser)]
@@ -46,14 +49,17 @@ pub enum Command {
     },
     /// Describe ground-motion records: rate, duration, peaks, trigger time, JMA intensity.
     Motion(motion_command::MotionArgs),
-    /// Print the JSON Schema of scenario and layout files.
+    /// Print the JSON Schema of scenario, layout or study files.
     Schema {
-        /// Which document: scenario, layout, or both (the default).
+        /// Which document: scenario, layout, both of those (the default), or study.
         #[arg(value_enum, default_value_t = schema_command::Which::Both)]
         which: schema_command::Which,
     },
     /// Measure simulation speed, with step control and at the fixed step.
     Bench(bench::BenchArgs),
+    /// Risk studies: many runs over records, levels, orientations and placements.
+    #[command(subcommand)]
+    Study(study::StudyCommand),
 }
 
 /// Runs the command line.
@@ -80,6 +86,7 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
         Some(Command::Motion(args)) => motion_command::run(&args),
         Some(Command::Schema { which }) => schema_command::run(which),
         Some(Command::Bench(args)) => bench::run(&args),
+        Some(Command::Study(command)) => study::run(&command),
     }
 }
 
@@ -101,10 +108,13 @@ pub fn default_scenario() -> PathBuf {
 #[error("{0}")]
 pub struct InvalidInput(pub String);
 
-/// 2 for invalid input (a bad scenario, layout or record), 1 for anything else.
+/// 2 for invalid input (a bad scenario, layout, study or record), 1 for anything else.
 pub fn exit_code(err: &anyhow::Error) -> u8 {
-    let invalid = err
-        .chain()
-        .any(|cause| cause.is::<ScenarioError>() || cause.is::<GroundMotionError>() || cause.is::<InvalidInput>());
+    let invalid = err.chain().any(|cause| {
+        cause.is::<ScenarioError>()
+            || cause.is::<GroundMotionError>()
+            || cause.is::<StudyError>()
+            || cause.is::<InvalidInput>()
+    });
     if invalid { 2 } else { 1 }
 }

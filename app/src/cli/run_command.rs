@@ -2,8 +2,10 @@ use std::path::PathBuf;
 use std::sync::Arc;
 
 use anyhow::Context as _;
-use quakesway_sim::runner::{FrameSink, Simulation};
+use quakesway_sim::runner::FrameSink;
 use quakesway_sim::scenario::ResolvedScenario;
+
+use super::scenario_run::simulate;
 
 use crate::output::{RunProgress, TimeseriesSink, text_summary, write_atomically};
 use crate::recording::{FanOutSink, RecordingOptions, RecordingTarget, RerunSink, ViewerUnavailable};
@@ -148,7 +150,6 @@ pub fn run(args: &RunArgs) -> anyhow::Result<()> {
     // With the recording on standard output, the text goes to standard error.
     let text_to_stderr = args.rrd.as_deref().is_some_and(|p| p.as_os_str() == "-");
     let scenario = Arc::new(scenario);
-    let mut sim = Simulation::new(scenario.clone()).context("cannot build the balance controllers")?;
 
     let mut timeseries = if args.no_timeseries {
         None
@@ -169,12 +170,10 @@ pub fn run(args: &RunArgs) -> anyhow::Result<()> {
         .thread_name(|i| format!("quakesway-step-{i}"))
         .build()
         .context("cannot start the worker threads")?;
-    sim.set_thread_pool(Arc::new(pool));
-    let check_every = (0.05 / scenario.scenario.dt_secs).max(1.0) as u64;
-    let summary = sim.run(&mut sink, check_every, |sim| {
-        progress.update(sim.time_secs());
+    let summary = simulate(scenario.clone(), &mut sink, Some(Arc::new(pool)), |time_secs| {
+        progress.update(time_secs);
         true
-    });
+    })?;
     drop(sink);
     progress.finish();
     let wall = progress.elapsed_secs();

@@ -1,4 +1,5 @@
 use quakesway_sim::scenario::{Layout, Scenario};
+use quakesway_sim::study::Study;
 
 /// Which JSON Schema to print.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
@@ -9,6 +10,8 @@ pub enum Which {
     Layout,
     /// One schema accepting either.
     Both,
+    /// Study files (`quakesway study`).
+    Study,
 }
 
 /// `quakesway schema`.
@@ -17,6 +20,7 @@ pub fn run(which: Which) -> anyhow::Result<()> {
         Which::Scenario => serde_json::to_value(schemars::schema_for!(Scenario))?,
         Which::Layout => serde_json::to_value(schemars::schema_for!(Layout))?,
         Which::Both => both()?,
+        Which::Study => serde_json::to_value(schemars::schema_for!(Study))?,
     };
     println!("{}", serde_json::to_string_pretty(&schema)?);
     Ok(())

@@ -1,0 +1,50 @@
+//! `quakesway study`: plan, run (sharded, resumable), submit to Slurm or Kubernetes, and collect into `cases.parquet` and `fragility.json`.
+
+mod case_result;
+mod case_runner;
+mod case_table;
+mod collect_command;
+mod fragility_report;
+mod parquet_file;
+mod plan_command;
+mod result_dir;
+mod risk_map;
+mod run_command;
+mod shard;
+mod study_manifest;
+mod study_progress;
+mod submit_command;
+
+pub use case_result::CaseResult;
+pub use case_runner::run_case;
+pub use case_table::{CaseRow, case_table};
+pub use fragility_report::{FragilityCurve, FragilityReport};
+pub use parquet_file::write_parquet;
+pub use result_dir::ResultDir;
+pub use risk_map::{RiskAtLevel, RiskCell, RiskMap};
+pub use shard::Shard;
+pub use study_manifest::StudyManifest;
+pub use study_progress::StudyProgress;
+
+/// `quakesway study` subcommands.
+#[derive(Debug, clap::Subcommand)]
+pub enum StudyCommand {
+    /// Check a study, count its cases, estimate core-hours and list the first cases.
+    Plan(plan_command::PlanArgs),
+    /// Run a study's cases (or one shard of them) on all local cores; resumes where it stopped.
+    Run(run_command::RunArgs),
+    /// Merge a study's results into cases.parquet and fragility.json; report failed and missing cases.
+    Collect(collect_command::CollectArgs),
+    /// Write a Slurm job array (and a dependent collect job) and submit it, or a Kubernetes Indexed Job manifest.
+    Submit(submit_command::SubmitArgs),
+}
+
+/// Runs a `quakesway study` subcommand.
+pub fn run(command: &StudyCommand) -> anyhow::Result<()> {
+    match command {
+        StudyCommand::Plan(args) => plan_command::run(args),
+        StudyCommand::Run(args) => run_command::run(args),
+        StudyCommand::Collect(args) => collect_command::run(args),
+        StudyCommand::Submit(args) => submit_command::run(args),
+    }
+}
