@@ -137,6 +137,38 @@ fn results_are_bit_identical_for_any_threads_and_shards_and_collect_reports_gaps
         std::fs::read(sharded.join("fragility.json")).unwrap()
     );
 
+    // Curves over all operators, per operator and per grid cell, each fitted
+    // to every finished operator at each level, or saying why not.
+    let fragility = read_json(&one.join("fragility.json"));
+    let curves = fragility["curves"].as_array().unwrap();
+    let groups = |g: &str| curves.iter().filter(|c| c["group"] == g).count();
+    assert_eq!((groups("overall"), groups("operator"), groups("cell")), (3, 3, 18));
+    for c in curves {
+        let trials: u64 = c["counts"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|l| l["trials"].as_u64().unwrap())
+            .sum();
+        let expected = if c["group"] == "cell" { 12 } else { 72 };
+        assert_eq!(trials, expected, "{c}");
+        assert!(c["fit"].is_null() != c["problem"].is_null(), "a fit or a reason: {c}");
+        if let Some(beta) = c["fit"]["beta"].as_f64() {
+            assert!(beta > 0.0 && c["fit"]["median"].as_f64().unwrap() > 0.0, "{c}");
+        }
+    }
+    let map = read_json(&one.join("risk-map.json"));
+    assert_eq!(map["levels"], serde_json::json!([5.0, 6.0, 7.0]));
+    let cells = map["cells"].as_array().unwrap();
+    assert_eq!(cells.len(), 6);
+    for cell in cells {
+        for at in cell["by_level"].as_array().unwrap() {
+            assert_eq!(at["cases"], 4, "2 records × 2 rotations per cell and level: {cell}");
+            let p = at["p_fall"].as_f64().unwrap();
+            assert!((0.0..=1.0).contains(&p));
+        }
+    }
+
     // The table: one row per case and operator, with coordinates and summary.
     let file = std::fs::File::open(one.join("cases.parquet")).unwrap();
     let reader = ParquetRecordBatchReaderBuilder::try_new(file).unwrap().build().unwrap();
