@@ -19,7 +19,7 @@ pub enum FitError {
     /// Every case up to one level is without the outcome and every case from
     /// it on has it: the likelihood grows without bound as β goes to 0.
     #[error(
-        "the outcomes separate completely between levels {below} and {above} (none below, all above): β goes to 0, add levels in between"
+        "the outcomes separate: no case above level {below} is without it and no case below level {above} has it, so β goes to 0; add levels in between"
     )]
     Separated {
         /// The highest level with a case without the outcome.
