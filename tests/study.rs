@@ -413,12 +413,32 @@ fn submit_writes_a_slurm_array_and_a_dependent_collect_job_and_submits_both() {
 fn submit_k8s_writes_an_indexed_job() {
     let tmp = tempfile::tempdir().unwrap();
     let out = tmp.path().join("out");
-    let o = quakesway(&["study", "submit", SMOKE, "--out", out.to_str().unwrap(), "--k8s"]);
-    assert!(
-        !o.status.success(),
-        "the repository and a temporary directory share only /"
-    );
-    assert!(stderr(&o).contains("--mount-path"), "{}", stderr(&o));
+    // An output that shares only / with the study (the checkout) has no
+    // volume to mount: it asks for --mount-path. The temporary folder may be
+    // beside the checkout (a clone in /tmp), so the output goes where it
+    // shares only / with it.
+    let apart = ["/dev/shm", "/tmp", "/var/tmp"]
+        .iter()
+        .map(std::path::Path::new)
+        .find(|d| d.is_dir() && !repo().starts_with(d));
+    if let Some(apart) = apart {
+        let elsewhere = tempfile::tempdir_in(apart).unwrap();
+        let o = quakesway(&[
+            "study",
+            "submit",
+            SMOKE,
+            "--out",
+            elsewhere.path().join("out").to_str().unwrap(),
+            "--k8s",
+        ]);
+        assert!(
+            !o.status.success(),
+            "{} and {} share only /",
+            repo().display(),
+            apart.display()
+        );
+        assert!(stderr(&o).contains("--mount-path"), "{}", stderr(&o));
+    }
     // The study and its output on one volume.
     let study = tmp.path().join("smoke.ron");
     let text = std::fs::read_to_string(repo().join(SMOKE))
