@@ -419,7 +419,7 @@ fn submit_k8s_writes_an_indexed_job() {
     // shares only / with it.
     let apart = ["/dev/shm", "/tmp", "/var/tmp"]
         .iter()
-        .map(std::path::Path::new)
+        .map(Path::new)
         .find(|d| d.is_dir() && !repo().starts_with(d));
     if let Some(apart) = apart {
         let elsewhere = tempfile::tempdir_in(apart).unwrap();
