@@ -2,6 +2,8 @@
 //! resume after a kill), collect into `cases.parquet` and `fragility.json`,
 //! through the real binary on the shipped smoke study.
 
+#[path = "study/slurm_cluster.rs"]
+mod slurm_cluster;
 mod support;
 
 use std::path::Path;
@@ -317,31 +319,11 @@ fn the_study_schema_describes_study_files() {
 }
 
 #[test]
-fn submit_writes_a_slurm_array_and_a_dependent_collect_job_and_submits_both() {
+fn submit_dry_run_writes_a_slurm_array_and_a_dependent_collect_job() {
+    // The real submission, to a real cluster, is in study/slurm_cluster.rs.
     let tmp = tempfile::tempdir().unwrap();
     let out = tmp.path().join("out");
-    // A stand-in sbatch on PATH: records its arguments, prints job ids as `--parsable` does.
-    let bin = tmp.path().join("bin");
-    std::fs::create_dir_all(&bin).unwrap();
-    let calls = tmp.path().join("calls.txt");
-    let fake = bin.join("sbatch");
-    std::fs::write(
-        &fake,
-        format!(
-            "#!/bin/sh\necho \"$@\" >> '{}'\nn=$(wc -l < '{}')\necho \"$((4000 + n));cluster\"\n",
-            calls.display(),
-            calls.display()
-        ),
-    )
-    .unwrap();
-    #[cfg(unix)]
-    {
-        use std::os::unix::fs::PermissionsExt as _;
-        std::fs::set_permissions(&fake, std::fs::Permissions::from_mode(0o755)).unwrap();
-    }
-    let path = format!("{}:{}", bin.display(), std::env::var("PATH").unwrap_or_default());
-
-    let o = quakesway(&[
+    let o = run_ok(&[
         "study",
         "submit",
         SMOKE,
@@ -352,61 +334,29 @@ fn submit_writes_a_slurm_array_and_a_dependent_collect_job_and_submits_both() {
         "4",
         "--dry-run",
     ]);
-    assert!(o.status.success(), "{}", stderr(&o));
-    assert!(!calls.exists(), "a dry run submits nothing");
+    let text = stdout(&o);
+    assert!(text.contains("would run: sbatch --parsable"), "{text}");
+    assert!(text.contains("--dependency=afterany:<array job id>"), "{text}");
     let script = std::fs::read_to_string(out.join("submit/run.sbatch")).unwrap();
     assert!(script.contains("#SBATCH --array=0-3"), "{script}");
     assert!(script.contains("study run") && script.contains("smoke.ron"), "{script}");
     let collect = std::fs::read_to_string(out.join("submit/collect.sbatch")).unwrap();
     assert!(collect.contains("study collect"), "{collect}");
-
-    let o = quakesway_command(&[
+    // A size the cases cannot fill is refused before anything is written.
+    let o = quakesway(&[
         "study",
         "submit",
         SMOKE,
         "--out",
-        out.to_str().unwrap(),
+        tmp.path().join("too-many").to_str().unwrap(),
         "--slurm",
         "--array-size",
-        "4",
-    ])
-    .env("PATH", &path)
-    .output()
-    .unwrap();
-    assert!(o.status.success(), "{}", stderr(&o));
-    let text = std::fs::read_to_string(&calls).unwrap();
-    let lines: Vec<&str> = text.lines().collect();
-    assert_eq!(lines.len(), 2, "{text}");
-    assert!(
-        lines[0].starts_with("--parsable") && lines[0].ends_with("run.sbatch"),
-        "{text}"
-    );
-    assert!(
-        lines[1].contains("--dependency=afterany:4001") && lines[1].ends_with("collect.sbatch"),
-        "{text}"
-    );
-    assert!(
-        stdout(&o).contains("job 4001") && stdout(&o).contains("4002"),
-        "{}",
-        stdout(&o)
-    );
-
-    // The array's tasks, as Slurm would run them, then the collect job, give
-    // the same table as one local process.
-    for task in 0..4 {
-        let o = quakesway_command(&["study", "run", SMOKE, "--out", out.to_str().unwrap(), "-q"])
-            .env("SLURM_ARRAY_TASK_ID", task.to_string())
-            .env("SLURM_ARRAY_TASK_MIN", "0")
-            .env("SLURM_ARRAY_TASK_MAX", "3")
-            .output()
-            .unwrap();
-        assert!(o.status.success(), "{}", stderr(&o));
-    }
-    run_ok(&["study", "collect", out.to_str().unwrap()]);
-    let local = tmp.path().join("local");
-    run_ok(&["study", "run", SMOKE, "--out", local.to_str().unwrap(), "-q"]);
-    run_ok(&["study", "collect", local.to_str().unwrap()]);
-    assert!(std::fs::read(out.join("cases.parquet")).unwrap() == std::fs::read(local.join("cases.parquet")).unwrap());
+        "73",
+        "--dry-run",
+    ]);
+    assert!(!o.status.success());
+    assert!(stderr(&o).contains("--array-size 73"), "{}", stderr(&o));
+    assert!(!tmp.path().join("too-many").exists());
 }
 
 #[test]
@@ -467,5 +417,28 @@ fn submit_k8s_writes_an_indexed_job() {
         &format!("mountPath: \"{}\"", tmp.path().display()),
     ] {
         assert!(job.contains(line), "{line} in\n{job}");
+    }
+    // The manifest against the Kubernetes API's own schema of batch/v1 Job
+    // (kubernetes-validate carries it; --strict refuses a field it lacks).
+    match std::process::Command::new("kubernetes-validate")
+        .args(["--strict", "--kubernetes-version", "1.33.0"])
+        .arg(out.join("submit/job.yaml"))
+        .output()
+    {
+        Ok(o) => assert!(
+            o.status.success() && stdout(&o).contains("passed for resource job/"),
+            "kubernetes-validate: {}{}\n{job}",
+            stdout(&o),
+            stderr(&o)
+        ),
+        Err(e) => {
+            assert!(
+                std::env::var_os("CI").is_none(),
+                "CI installs kubernetes-validate (.ci/run), but it does not run: {e}"
+            );
+            eprintln!(
+                "the manifest was not validated: no kubernetes-validate here ({e}); pip install kubernetes-validate"
+            );
+        }
     }
 }
