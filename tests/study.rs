@@ -1,5 +1,6 @@
 //! End-to-end tests of `quakesway study`: plan, run (threads, shards,
-//! resume after a kill), collect into `cases.parquet` and `fragility.json`,
+//! resume after a kill), collect into `cases.parquet`, `fragility.json`
+//! and the plots,
 //! through the real binary on the shipped smoke study.
 
 #[path = "study/slurm_cluster.rs"]
@@ -168,6 +169,24 @@ fn results_are_bit_identical_for_any_threads_and_shards_and_collect_reports_gaps
             assert_eq!(at["cases"], 4, "2 records × 2 rotations per cell and level: {cell}");
             let p = at["p_fall"].as_f64().unwrap();
             assert!((0.0..=1.0).contains(&p));
+        }
+    }
+    // The plots: the same bytes from one thread and three shards, and in the
+    // risk map every cell's P(fall) at every level is painted in its colour.
+    for png in ["fragility.png", "risk-map.png"] {
+        assert!(
+            std::fs::read(one.join(png)).unwrap() == std::fs::read(sharded.join(png)).unwrap(),
+            "{png}"
+        );
+    }
+    let fragility_png = image::open(one.join("fragility.png")).unwrap().to_rgb8();
+    assert_eq!(fragility_png.dimensions(), (1600, 700));
+    let risk_png = image::open(one.join("risk-map.png")).unwrap().to_rgb8();
+    let colours: std::collections::HashSet<[u8; 3]> = risk_png.pixels().map(|p| p.0).collect();
+    for cell in cells {
+        for at in cell["by_level"].as_array().unwrap() {
+            let colour = quakesway_app::cli::study::risk_colour(at["p_fall"].as_f64().unwrap());
+            assert!(colours.contains(&colour), "{colour:?} for {at} of {cell}");
         }
     }
 

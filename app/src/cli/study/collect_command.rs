@@ -4,7 +4,13 @@ use anyhow::Context as _;
 use rayon::prelude::*;
 use serde::Serialize;
 
-use super::{CaseResult, CaseRow, FragilityReport, ResultDir, RiskMap, case_table, write_parquet};
+use quakesway_sim::scenario::ResolvedScenario;
+use quakesway_sim::study::CasePlan;
+
+use super::{
+    CaseResult, CaseRow, FragilityReport, ResultDir, RiskGrid, RiskMap, case_table, fragility_png, risk_map_png,
+    write_parquet,
+};
 use crate::cli::InvalidInput;
 use crate::output::write_atomically;
 
@@ -31,11 +37,23 @@ struct FailedCase {
 }
 
 /// `quakesway study collect`: merges what every shard wrote into
-/// `cases.parquet`, fits `fragility.json`, maps `risk-map.json`, and reports
+/// `cases.parquet`, fits `fragility.json` (plotted as `fragility.png`), maps
+/// `risk-map.json` (drawn over the room as `risk-map.png`), and reports
 /// failed and missing cases.
 pub fn run(args: &CollectArgs) -> anyhow::Result<()> {
     let dir = ResultDir::new(&args.dir);
     let manifest = dir.read_manifest()?;
+    // The study itself, for the room under the risk map and the grids'
+    // spacing: read before anything is written, so a study that moved is
+    // said at once.
+    let plan = CasePlan::new(&manifest.study_file).with_context(|| {
+        format!(
+            "cannot read the study {} that {} names",
+            manifest.study_file.display(),
+            dir.root().join("study.json").display()
+        )
+    })?;
+    let room = ResolvedScenario::resolve(plan.base.clone(), &plan.base_path)?.layout;
     let found: Vec<Option<CaseResult>> = (0..manifest.cases)
         .into_par_iter()
         .map(|id| dir.read_case(id))
@@ -102,17 +120,37 @@ pub fn run(args: &CollectArgs) -> anyhow::Result<()> {
     let path = dir.root().join("fragility.json");
     write_atomically(&path, serde_json::to_string_pretty(&fragility)?.as_bytes())
         .with_context(|| format!("cannot write {}", path.display()))?;
-    let risk_map = RiskMap::of(manifest.measure, &rows);
+    let plot = dir.root().join("fragility.png");
+    write_atomically(&plot, &fragility_png(&fragility)?)?;
+    let grids = plan
+        .study
+        .variations
+        .positions
+        .iter()
+        .map(|g| RiskGrid {
+            operator: g.operator.clone(),
+            spacing_m: g.spacing_m,
+        })
+        .collect();
+    let risk_map = RiskMap::of(manifest.measure, grids, &rows);
     if !risk_map.cells.is_empty() {
         let path = dir.root().join("risk-map.json");
         write_atomically(&path, serde_json::to_string_pretty(&risk_map)?.as_bytes())?;
-        println!("risk map of {} cells in {}", risk_map.cells.len(), path.display());
+        let png = dir.root().join("risk-map.png");
+        write_atomically(&png, &risk_map_png(&risk_map, &room)?)?;
+        println!(
+            "risk map of {} cells in {} and {}",
+            risk_map.cells.len(),
+            path.display(),
+            png.display()
+        );
     }
     let fitted = fragility.curves.iter().filter(|c| c.fit.is_some()).count();
     println!(
-        "{fitted} of {} fragility curves fitted in {}",
+        "{fitted} of {} fragility curves fitted in {}, plotted in {}",
         fragility.curves.len(),
-        path.display()
+        path.display(),
+        plot.display()
     );
     for c in fragility.curves.iter().filter(|c| c.group != "cell") {
         match (&c.fit, &c.problem) {

@@ -1,14 +1,17 @@
-//! `quakesway study`: plan, run (sharded, resumable), submit to Slurm or Kubernetes, and collect into `cases.parquet` and `fragility.json`.
+//! `quakesway study`: plan, run (sharded, resumable), submit to Slurm or Kubernetes, and collect into `cases.parquet`, fragility curves and a risk map.
 
 mod case_result;
 mod case_runner;
 mod case_table;
 mod collect_command;
+mod fragility_plot;
 mod fragility_report;
 mod parquet_file;
 mod plan_command;
+mod plot_canvas;
 mod result_dir;
 mod risk_map;
+mod risk_map_plot;
 mod run_command;
 mod shard;
 mod study_manifest;
@@ -18,10 +21,13 @@ mod submit_command;
 pub use case_result::CaseResult;
 pub use case_runner::run_case;
 pub use case_table::{CaseRow, case_table};
+pub use fragility_plot::{fragility_png, measure_label};
 pub use fragility_report::{FragilityCurve, FragilityReport};
 pub use parquet_file::write_parquet;
+pub use plot_canvas::risk_colour;
 pub use result_dir::ResultDir;
-pub use risk_map::{RiskAtLevel, RiskCell, RiskMap};
+pub use risk_map::{RiskAtLevel, RiskCell, RiskGrid, RiskMap};
+pub use risk_map_plot::risk_map_png;
 pub use shard::Shard;
 pub use study_manifest::StudyManifest;
 pub use study_progress::StudyProgress;

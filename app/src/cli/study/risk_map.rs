@@ -2,25 +2,38 @@ use std::collections::BTreeMap;
 
 use quakesway_sim::injury::Severity;
 use quakesway_sim::study::LevelMeasure;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 use super::CaseRow;
 
 /// `risk-map.json`: for the operators a study places on position grids, the
 /// fraction who fell and the fractions hurt at each severity (MODEL.md §8),
 /// per grid cell and level: where in the room it is dangerous to stand.
-#[derive(Debug, Serialize)]
+#[derive(Debug, Serialize, Deserialize)]
 pub struct RiskMap {
     /// What the levels measure.
     pub measure: LevelMeasure,
     /// The levels, ascending.
     pub levels: Vec<f64>,
+    /// The study's position grids, `variations.positions` in order.
+    #[serde(default)]
+    pub grids: Vec<RiskGrid>,
     /// Every cell with finished cases, by grid, then row, then column.
     pub cells: Vec<RiskCell>,
 }
 
+/// A position grid: who it places, and how far apart its points are (each
+/// cell is the square of that side around its point).
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct RiskGrid {
+    /// The operator placed.
+    pub operator: String,
+    /// The spacing of the points, m.
+    pub spacing_m: f64,
+}
+
 /// One cell of a position grid.
-#[derive(Debug, Serialize)]
+#[derive(Debug, Serialize, Deserialize)]
 pub struct RiskCell {
     /// `variations.positions[grid]`.
     pub grid: usize,
@@ -35,7 +48,7 @@ pub struct RiskCell {
 }
 
 /// Outcomes in one cell at one level.
-#[derive(Clone, Copy, Debug, Default, Serialize)]
+#[derive(Clone, Copy, Debug, Default, Serialize, Deserialize)]
 pub struct RiskAtLevel {
     /// Finished cases.
     pub cases: u64,
@@ -49,7 +62,7 @@ pub struct RiskAtLevel {
 
 impl RiskMap {
     /// The map of the rows of finished cases.
-    pub fn of(measure: LevelMeasure, rows: &[CaseRow]) -> Self {
+    pub fn of(measure: LevelMeasure, grids: Vec<RiskGrid>, rows: &[CaseRow]) -> Self {
         let mut levels: Vec<f64> = rows.iter().map(|r| r.result.case.level).collect();
         levels.sort_by(f64::total_cmp);
         levels.dedup();
@@ -93,6 +106,11 @@ impl RiskMap {
                     .collect(),
             })
             .collect();
-        Self { measure, levels, cells }
+        Self {
+            measure,
+            levels,
+            grids,
+            cells,
+        }
     }
 }
