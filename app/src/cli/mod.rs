@@ -32,6 +32,10 @@ pub struct Cli {
     /// Render the editor, save a PNG of its window to this file and exit (for CI and the README).
     #[arg(long, value_name = "FILE")]
     pub screenshot: Option<PathBuf>,
+    /// A study's output folder (after `study collect`) to open in the editor's
+    /// Studies tab, its risk map over the plan.
+    #[arg(long, value_name = "DIR")]
+    pub study: Option<PathBuf>,
 }
 
 /// The subcommands.
@@ -79,6 +83,7 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
                 .then(crate::editor::files::RecoveryStore::default_dir)
                 .flatten(),
             screenshot: cli.screenshot,
+            study: cli.study,
         }),
         Some(Command::Run(args)) => run_command::run(&args),
         Some(Command::View(args)) => view_command::run(&args),

@@ -8,6 +8,7 @@
 //! - [`results`]: the Results tab's contacts table and what a contact caused.
 //! - [`motion`]: the ground-motion preview.
 //! - [`files`]: opening and saving, the file dialog, settings.
+//! - [`study`]: a study's results, for the Studies tab and the plan's risk map.
 //! - [`app`]: [`EditorApp`], tying them together.
 
 pub mod app;
@@ -18,5 +19,6 @@ pub mod panels;
 pub mod plan;
 pub mod results;
 pub mod run;
+pub mod study;
 
 pub use app::{EditorApp, EditorOptions, run_editor};

@@ -3,14 +3,14 @@ use std::collections::BTreeMap;
 use quakesway_sim::injury::Severity;
 use quakesway_sim::runner::OperatorSummary;
 use quakesway_sim::study::{LevelCount, LevelMeasure, LognormalFragility, fit_lognormal};
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 use super::CaseRow;
 
 /// `fragility.json`: lognormal fragility curves in the study's level
 /// measure, fitted by maximum likelihood (Baker 2015), for each outcome,
 /// over all operators, per operator and per position-grid cell.
-#[derive(Debug, Serialize)]
+#[derive(Debug, Serialize, Deserialize)]
 pub struct FragilityReport {
     /// The study's name.
     pub study: String,
@@ -23,7 +23,7 @@ pub struct FragilityReport {
 }
 
 /// One curve: the outcome counts per level and the fit, or why there is none.
-#[derive(Debug, Serialize)]
+#[derive(Debug, Serialize, Deserialize)]
 pub struct FragilityCurve {
     /// `overall`, `operator` or `cell`.
     pub group: String,
@@ -32,7 +32,7 @@ pub struct FragilityCurve {
     /// `fell`, `minor_or_worse` or `serious`.
     pub outcome: String,
     /// For a cell: the grid index, the cell and its start point.
-    #[serde(skip_serializing_if = "Option::is_none")]
+    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub cell: Option<CellKey>,
     /// Per level: operators that ran and those with the outcome.
     pub counts: Vec<LevelCount>,
@@ -43,7 +43,7 @@ pub struct FragilityCurve {
 }
 
 /// A position-grid cell.
-#[derive(Clone, Debug, PartialEq, PartialOrd, Serialize)]
+#[derive(Clone, Debug, PartialEq, PartialOrd, Serialize, Deserialize)]
 pub struct CellKey {
     /// `variations.positions[grid]`.
     pub grid: usize,

@@ -12,10 +12,12 @@ mod plot_canvas;
 mod result_dir;
 mod risk_map;
 mod risk_map_plot;
+mod risk_outcome;
 mod run_command;
 mod shard;
 mod study_manifest;
 mod study_progress;
+mod study_results;
 mod submit_command;
 
 pub use case_result::CaseResult;
@@ -28,9 +30,11 @@ pub use plot_canvas::risk_colour;
 pub use result_dir::ResultDir;
 pub use risk_map::{RiskAtLevel, RiskCell, RiskGrid, RiskMap};
 pub use risk_map_plot::risk_map_png;
+pub use risk_outcome::RiskOutcome;
 pub use shard::Shard;
 pub use study_manifest::StudyManifest;
 pub use study_progress::StudyProgress;
+pub use study_results::StudyResults;
 
 /// `quakesway study` subcommands.
 #[derive(Debug, clap::Subcommand)]

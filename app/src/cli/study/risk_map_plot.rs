@@ -1,15 +1,15 @@
 use plotters::prelude::*;
 use quakesway_sim::scenario::Layout;
 
-use super::RiskMap;
+use super::{RiskMap, RiskOutcome};
 use super::fragility_plot::measure_label;
 use super::plot_canvas::{PLOT_FONT, PlotArea, plot_png, risk_colour};
 
 /// Pixels per metre of floor in each panel.
 const PX_PER_M: f64 = 20.0;
 
-/// The outcomes mapped, each a row of panels: its name and its probability.
-const ROWS: [(&str, fn(&super::RiskAtLevel) -> f64); 2] = [("P(fall)", |r| r.p_fall), ("P(serious)", |r| r.p_serious)];
+/// The outcomes mapped, each a row of panels.
+const ROWS: [RiskOutcome; 2] = [RiskOutcome::Fall, RiskOutcome::Serious];
 
 /// `risk-map.png`: the room's plan once per level (columns) and outcome
 /// (rows), each position-grid cell filled with the fraction of its cases
@@ -33,14 +33,17 @@ pub fn risk_map_png(map: &RiskMap, layout: &Layout) -> anyhow::Result<Vec<u8>> {
         title.titled(&text, (PLOT_FONT, 28))?;
         let (panels, scale) = body.split_horizontally(panel_w * columns);
         let grid = panels.split_evenly((ROWS.len(), columns as usize));
-        for (r, (name, p_of)) in ROWS.iter().enumerate() {
+        for (r, outcome) in ROWS.iter().enumerate() {
             for (l, level) in map.levels.iter().enumerate() {
-                let caption = format!("{name} at {} {level}", measure_label(map.measure));
+                let caption = format!("{} at {} {level}", outcome.label(), measure_label(map.measure));
                 let values: Vec<(usize, f64)> = map
                     .cells
                     .iter()
                     .enumerate()
-                    .map(|(i, c)| (i, c.by_level.get(l).map_or(f64::NAN, p_of)))
+                    .map(|(i, c)| {
+                        let at = c.by_level.get(l).filter(|at| at.cases > 0);
+                        (i, at.map_or(f64::NAN, |at| outcome.of(at)))
+                    })
                     .collect();
                 plan_panel(&grid[r * columns as usize + l], &caption, map, layout, &values)?;
             }

@@ -9,6 +9,7 @@ use super::{EditorApp, LayoutAnswer, LayoutQuestion, PendingAction, SideTab, new
 use crate::editor::document::{Document, Selection, items_label};
 use crate::editor::files::{DialogPurpose, DocumentFiles, FileDialog, LayoutWrite, Opened, Saved, normalised};
 use crate::editor::run::{Command, RunOptions, RunRequest, export_files};
+use crate::editor::study::StudyView;
 
 impl EditorApp {
     /// Applies an edit as one labelled history entry (none if nothing changed).
@@ -419,5 +420,19 @@ impl EditorApp {
                 }
             }
         });
+    }
+
+    /// Opens a study's output folder in the Studies tab; why it cannot be
+    /// opened stays in the tab, and the study open before stays open.
+    pub fn open_study(&mut self, dir: &Path) {
+        self.study_dir = dir.display().to_string();
+        self.tab = SideTab::Studies;
+        match StudyView::open(dir) {
+            Ok(view) => {
+                self.study = Some(view);
+                self.study_error = None;
+            }
+            Err(e) => self.study_error = Some(format!("{e:#}")),
+        }
     }
 }

@@ -10,6 +10,7 @@ use crate::editor::motion::MotionPreview;
 use crate::editor::plan::{PlacementPreview, PlanCamera, PlanDrag, Tool};
 use crate::editor::results::{ContactTable, CurveLoader, CurveState};
 use crate::editor::run::RunView;
+use crate::editor::study::StudyView;
 
 /// How the editor starts.
 #[derive(Clone, Debug, Default)]
@@ -24,6 +25,8 @@ pub struct EditorOptions {
     /// Where unsaved edits are autosaved, and a crashed editor's are found;
     /// `None` autosaves nothing.
     pub recovery_dir: Option<PathBuf>,
+    /// A study's output folder to open in the Studies tab.
+    pub study: Option<PathBuf>,
 }
 
 /// The scenario editor: the document it edits, and everything else, which is
@@ -79,6 +82,12 @@ pub struct EditorApp {
     pub(crate) placement_preview: Option<PlacementPreview>,
     /// The plan's labels shown in the last frame, with their screen rectangles.
     pub(crate) plan_labels: Vec<(String, egui::Rect)>,
+    /// The study open in the Studies tab.
+    pub(crate) study: Option<StudyView>,
+    /// The Studies tab's folder field.
+    pub(crate) study_dir: String,
+    /// Why the folder in the field could not be opened.
+    pub(crate) study_error: Option<String>,
 }
 
 impl EditorApp {
@@ -126,6 +135,9 @@ impl EditorApp {
             pointer_m: None,
             placement_preview: None,
             plan_labels: Vec::new(),
+            study: None,
+            study_dir: String::new(),
+            study_error: None,
         };
         app.out_dir = app.default_out_dir();
         if app.autosave.is_some() {
@@ -133,6 +145,9 @@ impl EditorApp {
         }
         if let Some(path) = options.open {
             app.open_path(&path);
+        }
+        if let Some(dir) = options.study {
+            app.open_study(&dir);
         }
         app
     }

@@ -30,6 +30,8 @@ pub enum SideTab {
     Results,
     /// Problems found by the checks.
     Issues,
+    /// A study's fragility curves and risk map.
+    Studies,
 }
 
 /// Something that would lose unsaved edits, waiting for the user's answer.

@@ -16,6 +16,7 @@ mod results_panel;
 mod run_panel;
 mod side_panel;
 mod status_bar;
+mod studies_panel;
 mod tools_panel;
 
 pub use ground_motion_panel::ground_motion_ui;
@@ -26,4 +27,5 @@ pub use results_panel::results_panel_ui;
 pub use run_panel::{progress_text, run_panel_ui};
 pub use side_panel::side_panel_ui;
 pub use status_bar::status_bar_ui;
+pub use studies_panel::studies_panel_ui;
 pub use tools_panel::tools_panel_ui;

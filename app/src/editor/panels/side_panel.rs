@@ -1,6 +1,6 @@
 use egui::{ScrollArea, Ui};
 
-use super::{ground_motion_ui, issues_panel_ui, properties_ui, results_panel_ui, run_panel_ui};
+use super::{ground_motion_ui, issues_panel_ui, properties_ui, results_panel_ui, run_panel_ui, studies_panel_ui};
 use crate::editor::EditorApp;
 use crate::editor::app::SideTab;
 
@@ -19,6 +19,7 @@ pub fn side_panel_ui(ui: &mut Ui, app: &mut EditorApp) {
             (SideTab::Run, "Runs".to_owned()),
             (SideTab::Results, "Results".to_owned()),
             (SideTab::Issues, issues),
+            (SideTab::Studies, "Studies".to_owned()),
         ] {
             ui.selectable_value(&mut app.tab, tab, label);
         }
@@ -32,5 +33,6 @@ pub fn side_panel_ui(ui: &mut Ui, app: &mut EditorApp) {
             SideTab::Run => run_panel_ui(ui, app),
             SideTab::Results => results_panel_ui(ui, app),
             SideTab::Issues => issues_panel_ui(ui, app),
+            SideTab::Studies => studies_panel_ui(ui, app),
         });
 }

@@ -1,4 +1,4 @@
-//! The plan view: camera, tools, hit testing, drags and the painting of the room, operators, runs and issues.
+//! The plan view: camera, tools, hit testing, drags and the painting of the room, operators, runs, a study's risk map and issues.
 
 mod hit_test;
 mod label_placer;
@@ -6,6 +6,7 @@ mod paint_grid;
 mod paint_layout;
 mod paint_marks;
 mod paint_operators;
+mod paint_risk_map;
 mod paint_text;
 mod placement_preview;
 mod plan_camera;

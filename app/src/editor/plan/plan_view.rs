@@ -9,6 +9,7 @@ use super::paint_marks::{
     paint_handles, paint_hover_note, paint_issue_markers, paint_marquee, paint_placement_preview,
 };
 use super::paint_operators::{paint_design_operators, paint_frame};
+use super::paint_risk_map::paint_risk_map;
 use super::plan_labels::PlanLabels;
 use super::{DragKind, PlacementPreview, PlanDrag, PlanStyle, Tool};
 use crate::editor::EditorApp;
@@ -239,6 +240,9 @@ fn paint(ui: &Ui, app: &mut EditorApp, response: &egui::Response) {
     let painter = ui.painter_at(app.camera.rect);
     let camera = app.camera;
     paint_floor_and_grid(&painter, &camera, app.doc.layout.floor_size_m);
+    if let Some(study) = app.study.as_ref().filter(|s| s.overlay) {
+        paint_risk_map(&painter, &camera, study);
+    }
     let mut labels = PlanLabels::default();
     paint_layout(&painter, &camera, &app.doc, &app.check, &app.selection, &mut labels);
     let frame = app.run.frame_to_show().cloned();

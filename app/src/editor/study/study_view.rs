@@ -1,0 +1,66 @@
+use std::path::Path;
+
+use crate::cli::study::{RiskCell, RiskMap, RiskOutcome, StudyResults};
+
+/// A study's results as the Studies tab shows them: what `study collect`
+/// wrote, and which level and outcome the plan's risk map shows. Runtime
+/// state only; nothing of it is saved with the scenario.
+#[derive(Debug)]
+pub struct StudyView {
+    /// What was read from the folder.
+    pub results: StudyResults,
+    /// The level shown, an index into the risk map's levels.
+    pub level: usize,
+    /// The outcome shown.
+    pub outcome: RiskOutcome,
+    /// Whether the plan view overlays the risk map.
+    pub overlay: bool,
+}
+
+impl StudyView {
+    /// Opens a study's output folder; the risk map starts at its highest
+    /// level, where it says most, and is overlaid.
+    pub fn open(dir: &Path) -> anyhow::Result<Self> {
+        let results = StudyResults::open(dir)?;
+        let level = results
+            .risk_map
+            .as_ref()
+            .map_or(0, |m| m.levels.len().saturating_sub(1));
+        Ok(Self {
+            results,
+            level,
+            outcome: RiskOutcome::Fall,
+            overlay: true,
+        })
+    }
+
+    /// The risk map, when the study has one.
+    pub fn risk_map(&self) -> Option<&RiskMap> {
+        self.results.risk_map.as_ref()
+    }
+
+    /// The level shown, when there is a risk map.
+    pub fn level_value(&self) -> Option<f64> {
+        self.risk_map().and_then(|m| m.levels.get(self.level).copied())
+    }
+
+    /// Every cell with the shown outcome's fraction at the shown level
+    /// (`None` where the cell had no case at it).
+    pub fn cells(&self) -> Vec<(&RiskCell, f64, Option<f64>)> {
+        let Some(map) = self.risk_map() else {
+            return Vec::new();
+        };
+        map.cells
+            .iter()
+            .map(|c| {
+                let spacing = map.grids.get(c.grid).map_or(1.0, |g| g.spacing_m);
+                let p = c
+                    .by_level
+                    .get(self.level)
+                    .filter(|at| at.cases > 0)
+                    .map(|at| self.outcome.of(at));
+                (c, spacing, p)
+            })
+            .collect()
+    }
+}
