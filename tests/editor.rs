@@ -12,6 +12,9 @@ use quakesway_app::editor::run::RunStatus;
 use quakesway_app::editor::{EditorApp, EditorOptions};
 use quakesway_sim::scenario::{DocumentFormat, FurnitureKind, LayoutSource, Scenario, parse_document, write_document};
 
+#[path = "editor/studies_tab.rs"]
+mod studies_tab;
+
 fn repo() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("..")
 }
@@ -27,6 +30,7 @@ fn harness_with(open: Option<PathBuf>, recovery_dir: Option<PathBuf>) -> Harness
         settings_path: None,
         screenshot: None,
         recovery_dir,
+        study: None,
     });
     let mut h = Harness::builder()
         .with_size(Vec2::new(1500.0, 950.0))

@@ -1,9 +1,9 @@
 use plotters::prelude::*;
 use quakesway_sim::scenario::Layout;
 
-use super::{RiskMap, RiskOutcome};
 use super::fragility_plot::measure_label;
 use super::plot_canvas::{PLOT_FONT, PlotArea, plot_png, risk_colour};
+use super::{RiskMap, RiskOutcome};
 
 /// Pixels per metre of floor in each panel.
 const PX_PER_M: f64 = 20.0;

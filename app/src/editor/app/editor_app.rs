@@ -88,6 +88,8 @@ pub struct EditorApp {
     pub(crate) study_dir: String,
     /// Why the folder in the field could not be opened.
     pub(crate) study_error: Option<String>,
+    /// The risk map's legend as the plan drew it in the last frame.
+    pub(crate) risk_map_drawn: Option<String>,
 }
 
 impl EditorApp {
@@ -138,6 +140,7 @@ impl EditorApp {
             study: None,
             study_dir: String::new(),
             study_error: None,
+            risk_map_drawn: None,
         };
         app.out_dir = app.default_out_dir();
         if app.autosave.is_some() {
@@ -227,6 +230,12 @@ impl EditorApp {
     /// rectangles (the ones left out so as not to overlap are not listed).
     pub fn plan_labels(&self) -> &[(String, egui::Rect)] {
         &self.plan_labels
+    }
+
+    /// The title of the risk map the plan drew in the last frame (`P(fall)
+    /// at JMA instrumental intensity 7`), if it drew one.
+    pub fn study_overlay_title(&self) -> Option<&str> {
+        self.risk_map_drawn.as_deref()
     }
 
     /// Where a completed run copies its files; `None` writes nothing.

@@ -19,8 +19,8 @@ const OUTCOME_COLOURS: [Color32; 3] = [
 pub fn studies_panel_ui(ui: &mut Ui, app: &mut EditorApp) {
     ui.heading("Studies");
     ui.horizontal(|ui| {
-        ui.label("Results folder");
-        let edit = ui.text_edit_singleline(&mut app.study_dir);
+        let label = ui.label("Results folder");
+        let edit = ui.text_edit_singleline(&mut app.study_dir).labelled_by(label.id);
         let enter = edit.lost_focus() && ui.input(|i| i.key_pressed(egui::Key::Enter));
         if ui.button("Open").clicked() || enter {
             let dir = PathBuf::from(app.study_dir.trim());
@@ -157,7 +157,14 @@ fn risk_map_controls_ui(ui: &mut Ui, view: &mut StudyView) {
     let mut cells: Vec<(String, f64)> = view
         .cells()
         .into_iter()
-        .filter_map(|(c, _, p)| p.map(|p| (format!("{} at ({:.1}, {:.1}) m", c.operator, c.point_m[0], c.point_m[1]), p)))
+        .filter_map(|(c, _, p)| {
+            p.map(|p| {
+                (
+                    format!("{} at ({:.1}, {:.1}) m", c.operator, c.point_m[0], c.point_m[1]),
+                    p,
+                )
+            })
+        })
         .collect();
     cells.sort_by(|a, b| b.1.total_cmp(&a.1));
     ui.label(format!("The most dangerous of {} cells:", cells.len()));

@@ -14,11 +14,10 @@ const INK: Color32 = Color32::from_gray(30);
 /// The study's risk map under the room: each position-grid cell a square of
 /// the grid's spacing, in the colour of its fraction at the chosen level
 /// (the scale of `risk-map.png`), with the percentage when it fits; and a
-/// legend in the top-right corner.
-pub fn paint_risk_map(painter: &Painter, camera: &PlanCamera, view: &StudyView) {
-    let (Some(map), Some(level)) = (view.risk_map(), view.level_value()) else {
-        return;
-    };
+/// legend in the bottom-right corner. Returns the legend's title, when it
+/// drew a map.
+pub fn paint_risk_map(painter: &Painter, camera: &PlanCamera, view: &StudyView) -> Option<String> {
+    let (map, level) = (view.risk_map()?, view.level_value()?);
     for (cell, spacing_m, p) in view.cells() {
         let centre = DVec2::from(cell.point_m);
         let half = DVec2::splat(0.5 * spacing_m);
@@ -31,7 +30,12 @@ pub fn paint_risk_map(painter: &Painter, camera: &PlanCamera, view: &StudyView) 
             None => Color32::from_rgba_unmultiplied(200, 200, 200, 120),
         };
         painter.rect_filled(rect, 0.0, fill);
-        painter.rect_stroke(rect, 0.0, Stroke::new(0.5, Color32::from_gray(150)), egui::StrokeKind::Inside);
+        painter.rect_stroke(
+            rect,
+            0.0,
+            Stroke::new(0.5, Color32::from_gray(150)),
+            egui::StrokeKind::Inside,
+        );
         if let Some(p) = p
             && rect.width() > 34.0
         {
@@ -41,10 +45,18 @@ pub fn paint_risk_map(painter: &Painter, camera: &PlanCamera, view: &StudyView) 
                 format!("{:.0}", 100.0 * p)
             };
             let colour = if p > 0.6 { Color32::WHITE } else { INK };
-            painter.text(rect.center(), Align2::CENTER_CENTER, text, FontId::proportional(11.0), colour);
+            painter.text(
+                rect.center(),
+                Align2::CENTER_CENTER,
+                text,
+                FontId::proportional(11.0),
+                colour,
+            );
         }
     }
-    legend(painter, camera, view, &format!("{} at {} {level}", view.outcome.label(), measure_label(map.measure)));
+    let title = format!("{} at {} {level}", view.outcome.label(), measure_label(map.measure));
+    legend(painter, camera, view, &title);
+    Some(title)
 }
 
 /// The legend, in the plan's bottom-right corner: the study, what the
@@ -60,7 +72,12 @@ fn legend(painter: &Painter, camera: &PlanCamera, view: &StudyView, title: &str)
     let origin = camera.rect.right_bottom() - size - vec2(12.0, 12.0);
     let frame = Rect::from_min_size(origin, size);
     painter.rect_filled(frame, 4.0, Color32::from_white_alpha(230));
-    painter.rect_stroke(frame, 4.0, Stroke::new(1.0, Color32::from_gray(160)), egui::StrokeKind::Inside);
+    painter.rect_stroke(
+        frame,
+        4.0,
+        Stroke::new(1.0, Color32::from_gray(160)),
+        egui::StrokeKind::Inside,
+    );
     for (i, line) in lines.iter().enumerate() {
         painter.text(
             origin + vec2(8.0, 6.0 + 15.0 * i as f32),
@@ -83,8 +100,17 @@ fn legend(painter: &Painter, camera: &PlanCamera, view: &StudyView, title: &str)
             Color32::from_rgb(r, g, b),
         );
     }
-    painter.rect_stroke(bar, 0.0, Stroke::new(1.0, Color32::from_gray(120)), egui::StrokeKind::Outside);
-    for (p, align) in [(0.0, Align2::LEFT_TOP), (0.5, Align2::CENTER_TOP), (1.0, Align2::RIGHT_TOP)] {
+    painter.rect_stroke(
+        bar,
+        0.0,
+        Stroke::new(1.0, Color32::from_gray(120)),
+        egui::StrokeKind::Outside,
+    );
+    for (p, align) in [
+        (0.0, Align2::LEFT_TOP),
+        (0.5, Align2::CENTER_TOP),
+        (1.0, Align2::RIGHT_TOP),
+    ] {
         painter.text(
             pos2(bar.left() + p * bar.width(), bar.bottom() + 2.0),
             align,

@@ -240,9 +240,11 @@ fn paint(ui: &Ui, app: &mut EditorApp, response: &egui::Response) {
     let painter = ui.painter_at(app.camera.rect);
     let camera = app.camera;
     paint_floor_and_grid(&painter, &camera, app.doc.layout.floor_size_m);
-    if let Some(study) = app.study.as_ref().filter(|s| s.overlay) {
-        paint_risk_map(&painter, &camera, study);
-    }
+    app.risk_map_drawn = app
+        .study
+        .as_ref()
+        .filter(|s| s.overlay)
+        .and_then(|study| paint_risk_map(&painter, &camera, study));
     let mut labels = PlanLabels::default();
     paint_layout(&painter, &camera, &app.doc, &app.check, &app.selection, &mut labels);
     let frame = app.run.frame_to_show().cloned();
