@@ -1,8 +1,10 @@
 //! End-to-end tests of `quakesway study`: plan, run (threads, shards,
 //! resume after a kill), collect into `cases.parquet`, `fragility.json`
-//! and the plots,
-//! through the real binary on the shipped smoke study.
+//! and the plots, compare two layouts, and submit to a cluster, through the
+//! real binary on the shipped smoke study.
 
+#[path = "study/compare.rs"]
+mod compare;
 #[path = "study/slurm_cluster.rs"]
 mod slurm_cluster;
 mod support;

@@ -1,4 +1,4 @@
-//! Risk studies: the study file, its validation, the stable list of cases it expands to, and lognormal fragility fits.
+//! Risk studies: the study file, its validation, the stable list of cases it expands to, lognormal fragility fits, and paired comparisons of two layouts.
 
 mod case_plan;
 mod distribution;
@@ -12,6 +12,7 @@ mod levels;
 mod motion_case;
 mod normal;
 mod operator_coordinates;
+mod paired_change;
 mod plan_check;
 mod plan_variations;
 mod position_grid;
@@ -34,6 +35,7 @@ pub use levels::{LevelMeasure, Levels};
 pub use motion_case::MotionCase;
 pub use normal::{normal_cdf, normal_quantile};
 pub use operator_coordinates::OperatorCoordinates;
+pub use paired_change::{PairedCounts, ProbabilityChange, paired_change};
 pub use position_grid::PositionGrid;
 pub use stature_distribution::StatureDistribution;
 pub use study_case::StudyCase;

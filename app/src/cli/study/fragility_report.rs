@@ -53,7 +53,8 @@ pub struct CellKey {
     pub point_m: [f64; 2],
 }
 
-type Outcome = (&'static str, fn(&OperatorSummary) -> bool);
+/// An outcome: its name in the reports, and whether an operator had it.
+pub type Outcome = (&'static str, fn(&OperatorSummary) -> bool);
 
 fn fell(s: &OperatorSummary) -> bool {
     s.fell
@@ -66,7 +67,7 @@ fn serious(s: &OperatorSummary) -> bool {
 }
 
 /// The outcomes: falling, and each severity of MODEL.md §8 or worse.
-const OUTCOMES: [Outcome; 3] = [("fell", fell), ("minor_or_worse", minor_or_worse), ("serious", serious)];
+pub const OUTCOMES: [Outcome; 3] = [("fell", fell), ("minor_or_worse", minor_or_worse), ("serious", serious)];
 
 /// The curves of one group of rows, one per outcome.
 fn group_curves(group: &str, name: &str, cell: Option<&CellKey>, members: &[&CaseRow]) -> Vec<FragilityCurve> {

@@ -1,9 +1,10 @@
-//! `quakesway study`: plan, run (sharded, resumable), submit to Slurm or Kubernetes, and collect into `cases.parquet`, fragility curves and a risk map.
+//! `quakesway study`: plan, run (sharded, resumable), submit to Slurm or Kubernetes, collect into `cases.parquet`, fragility curves and a risk map, and compare two layouts.
 
 mod case_result;
 mod case_runner;
 mod case_table;
 mod collect_command;
+mod compare_command;
 mod fragility_plot;
 mod fragility_report;
 mod parquet_file;
@@ -45,6 +46,8 @@ pub enum StudyCommand {
     Run(run_command::RunArgs),
     /// Merge a study's results into cases.parquet and fragility.json; report failed and missing cases.
     Collect(collect_command::CollectArgs),
+    /// Compare two studies of the same cases on two layouts: the change in each probability per level, with a bootstrap interval.
+    Compare(compare_command::CompareArgs),
     /// Write a Slurm job array (and a dependent collect job) and submit it, or a Kubernetes Indexed Job manifest.
     Submit(submit_command::SubmitArgs),
 }
@@ -56,5 +59,6 @@ pub fn run(command: &StudyCommand) -> anyhow::Result<()> {
         StudyCommand::Run(args) => run_command::run(args),
         StudyCommand::Collect(args) => collect_command::run(args),
         StudyCommand::Submit(args) => submit_command::run(args),
+        StudyCommand::Compare(args) => compare_command::run(args),
     }
 }
