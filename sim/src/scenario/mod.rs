@@ -1,5 +1,6 @@
 //! Scenario and layout files: the schema, parsing with field paths, and the checks `quakesway check` runs.
 
+pub mod bench_workloads;
 mod document;
 mod error;
 mod ground_motion_spec;
