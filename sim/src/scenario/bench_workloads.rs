@@ -2,37 +2,19 @@
 //! `profile_case` example (for callgrind) build the same scenarios from here.
 
 use crate::ground_motion::{DEFAULT_SEED, SyntheticPreset};
-use crate::scenario::{
-    Furniture, FurnitureKind, GroundMotionSource, GroundMotionSpec, Layout, LayoutSource, OperatorSpec, Scaling,
-    Scenario, Wall,
-};
+use crate::scenario::{Furniture, FurnitureKind, GroundMotionSpec, Layout, LayoutSource, OperatorSpec, Scenario, Wall};
 
 /// One operator standing through the whole tohoku-like record.
 pub fn standing_record() -> Scenario {
     let operators = vec![OperatorSpec::standing("op-0", [2.0, 2.0])];
-    let motion = GroundMotionSpec {
-        source: GroundMotionSource::Synthetic {
-            preset: SyntheticPreset::TohokuLike,
-            seed: DEFAULT_SEED,
-        },
-        scale: Scaling::None,
-        axis_rotation_deg: 0.0,
-        window_secs: None,
-    };
+    let motion = GroundMotionSpec::synthetic(SyntheticPreset::TohokuLike, DEFAULT_SEED, None);
     Scenario::new(LayoutSource::Inline(Layout::open_floor([4.0, 4.0])), operators, motion)
 }
 
 /// The strong part of the tohoku-like record's first packet, from 30 s.
 fn shaking(steps: u64) -> GroundMotionSpec {
-    GroundMotionSpec {
-        source: GroundMotionSource::Synthetic {
-            preset: SyntheticPreset::TohokuLike,
-            seed: DEFAULT_SEED,
-        },
-        scale: Scaling::None,
-        axis_rotation_deg: 0.0,
-        window_secs: Some([30.0, 30.0 + steps as f64 * Scenario::DEFAULT_DT_SECS + 1.0]),
-    }
+    let window = [30.0, 30.0 + steps as f64 * Scenario::DEFAULT_DT_SECS + 1.0];
+    GroundMotionSpec::synthetic(SyntheticPreset::TohokuLike, DEFAULT_SEED, Some(window))
 }
 
 /// `n` operators standing 2 m apart on an open floor through `steps` fixed

@@ -72,6 +72,17 @@ pub enum Scaling {
 }
 
 impl GroundMotionSpec {
+    /// A synthetic record, unscaled, on the floor's own axes, in the window
+    /// given (or whole).
+    pub fn synthetic(preset: SyntheticPreset, seed: u64, window_secs: Option<[f64; 2]>) -> Self {
+        Self {
+            source: GroundMotionSource::Synthetic { preset, seed },
+            scale: Scaling::None,
+            axis_rotation_deg: 0.0,
+            window_secs,
+        }
+    }
+
     /// The record as a run uses it, but whole: loaded (files relative to
     /// `base`), scaled, and rotated onto the floor axes (MODEL.md §5).
     pub fn load_unwindowed(&self, base: &Path) -> Result<GroundMotion, GroundMotionError> {

@@ -1,7 +1,5 @@
 use quakesway_sim::ground_motion::{DEFAULT_SEED, SyntheticPreset};
-use quakesway_sim::scenario::{
-    Door, GroundMotionSource, GroundMotionSpec, Layout, LayoutSource, Scaling, Scenario, Wall,
-};
+use quakesway_sim::scenario::{Door, GroundMotionSpec, Layout, LayoutSource, Scenario, Wall};
 
 use crate::editor::document::Document;
 
@@ -27,15 +25,7 @@ pub fn new_document() -> Document {
     let mut scenario = Scenario::new(
         LayoutSource::Inline(Layout::open_floor([0.0, 0.0])),
         Vec::new(),
-        GroundMotionSpec {
-            source: GroundMotionSource::Synthetic {
-                preset: SyntheticPreset::TohokuLike,
-                seed: DEFAULT_SEED,
-            },
-            scale: Scaling::None,
-            axis_rotation_deg: 0.0,
-            window_secs: Some([0.0, 62.0]),
-        },
+        GroundMotionSpec::synthetic(SyntheticPreset::TohokuLike, DEFAULT_SEED, Some([0.0, 62.0])),
     );
     scenario.name = "untitled".to_owned();
     Document::new(scenario, layout)
