@@ -854,7 +854,9 @@ fn selecting_a_contact_shows_the_inspector_and_moves_the_cursor_to_its_peak() {
 
     let (top, _) = contact_rows(&h).remove(0);
     h.get_by_label(&top).click();
-    h.run();
+    // The contact's curve loads in the background, with a spinner: the UI
+    // need not settle before it is there.
+    h.run_ok();
     let view = h.state().run_view();
     // The time slider keeps to the stored frames (100 Hz): the nearest one.
     assert!(
