@@ -61,7 +61,8 @@ fn the_studies_tab_opens_a_collected_study_and_shows_its_risk_map_at_the_chosen_
     assert!(shows(&h, "72 cases, 72 finished"));
     // The study's own scenario is open: no warning about another room.
     assert!(h.query_by_label("Open the study's scenario").is_none());
-    // It opens at the highest level, and lists the worst cells there.
+    // It lists the worst cells at the level chosen.
+    click_in_view(&mut h, "7");
     assert!(h.query_by_label("The most dangerous of 6 cells:").is_some());
     let at_7 = worst_cell_text(&map, 2);
     assert!(shows(&h, &at_7), "{at_7}");

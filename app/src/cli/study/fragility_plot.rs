@@ -119,7 +119,8 @@ fn curves_chart(
         }
         let name = match (&curve.fit, &curve.problem) {
             (Some(f), _) => format!("{}: θ {:.2}, β {:.2}", label(curve), f.median, f.beta),
-            (None, Some(p)) => format!("{}: no curve ({p})", label(curve)),
+            // The reason's first clause; the whole of it is in fragility.json.
+            (None, Some(p)) => format!("{}: no curve ({})", label(curve), p.split(':').next().unwrap_or(p)),
             (None, None) => label(curve),
         };
         let points = curve

@@ -40,21 +40,20 @@ pub fn plot_png(
     Ok(png.into_inner())
 }
 
-/// The colour of a probability on the risk scale: white at 0, through
-/// yellow and orange, to dark red at 1 (the editor's layer uses it too).
+/// The colour of a probability on the risk scale: ColorBrewer's YlOrRd
+/// (Brewer 2002, colorbrewer2.org), light yellow at 0 through orange to dark
+/// red at 1, so that a cell at 0 stands apart from the white of the floor
+/// (the editor's layer uses it too).
 pub fn risk_colour(p: f64) -> [u8; 3] {
-    const STOPS: [(f64, [f64; 3]); 4] = [
-        (0.0, [255.0, 255.0, 255.0]),
-        (0.25, [255.0, 220.0, 90.0]),
-        (0.6, [240.0, 110.0, 40.0]),
-        (1.0, [150.0, 0.0, 20.0]),
+    const STOPS: [(f64, [f64; 3]); 5] = [
+        (0.0, [255.0, 255.0, 178.0]),
+        (0.25, [254.0, 204.0, 92.0]),
+        (0.5, [253.0, 141.0, 60.0]),
+        (0.75, [240.0, 59.0, 32.0]),
+        (1.0, [189.0, 0.0, 38.0]),
     ];
     let p = if p.is_finite() { p.clamp(0.0, 1.0) } else { 0.0 };
-    let i = STOPS
-        .iter()
-        .rposition(|(x, _)| *x <= p)
-        .unwrap_or(0)
-        .min(STOPS.len() - 2);
+    let i = STOPS.iter().rposition(|(x, _)| *x <= p).unwrap_or(0).min(STOPS.len() - 2);
     let ((x0, c0), (x1, c1)) = (STOPS[i], STOPS[i + 1]);
     let t = (p - x0) / (x1 - x0);
     [0, 1, 2].map(|k| (c0[k] + t * (c1[k] - c0[k])).round() as u8)
@@ -65,10 +64,10 @@ mod tests {
     use super::*;
 
     #[test]
-    fn the_risk_scale_runs_from_white_to_dark_red_and_is_monotone_in_green() {
-        assert_eq!(risk_colour(0.0), [255, 255, 255]);
-        assert_eq!(risk_colour(1.0), [150, 0, 20]);
-        assert_eq!(risk_colour(f64::NAN), [255, 255, 255]);
+    fn the_risk_scale_runs_from_light_yellow_to_dark_red_and_is_monotone_in_green() {
+        assert_eq!(risk_colour(0.0), [255, 255, 178]);
+        assert_eq!(risk_colour(1.0), [189, 0, 38]);
+        assert_eq!(risk_colour(f64::NAN), risk_colour(0.0));
         let greens: Vec<u8> = (0..=100).map(|i| risk_colour(f64::from(i) / 100.0)[1]).collect();
         assert!(greens.windows(2).all(|w| w[1] <= w[0]), "{greens:?}");
     }

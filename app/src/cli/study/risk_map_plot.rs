@@ -13,7 +13,9 @@ const ROWS: [RiskOutcome; 2] = [RiskOutcome::Fall, RiskOutcome::Serious];
 
 /// `risk-map.png`: the room's plan once per level (columns) and outcome
 /// (rows), each position-grid cell filled with the fraction of its cases
-/// that fell or were seriously hurt (MODEL.md §8), on the same scale.
+/// that fell or were seriously hurt (MODEL.md §8), on the same scale; grey
+/// where a cell had no case at that level, the floor's white where the grid
+/// has no point (too near furniture or another operator).
 pub fn risk_map_png(map: &RiskMap, layout: &Layout) -> anyhow::Result<Vec<u8>> {
     let [fx, fy] = layout.floor_size_m;
     let caption_px = 36;

@@ -18,14 +18,12 @@ pub struct StudyView {
 }
 
 impl StudyView {
-    /// Opens a study's output folder; the risk map starts at its highest
-    /// level, where it says most, and is overlaid.
+    /// Opens a study's output folder; the risk map is overlaid, at the
+    /// level where its cells' P(fall) differ most (where it says most about
+    /// the room), the lowest such level on a tie.
     pub fn open(dir: &Path) -> anyhow::Result<Self> {
         let results = StudyResults::open(dir)?;
-        let level = results
-            .risk_map
-            .as_ref()
-            .map_or(0, |m| m.levels.len().saturating_sub(1));
+        let level = results.risk_map.as_ref().map_or(0, most_telling_level);
         Ok(Self {
             results,
             level,
@@ -63,4 +61,19 @@ impl StudyView {
             })
             .collect()
     }
+}
+
+/// The level whose cells' P(fall) have the largest variance.
+fn most_telling_level(map: &RiskMap) -> usize {
+    let variance = |l: usize| {
+        let ps: Vec<f64> = map
+            .cells
+            .iter()
+            .filter_map(|c| c.by_level.get(l).filter(|at| at.cases > 0).map(|at| at.p_fall))
+            .collect();
+        let n = ps.len().max(1) as f64;
+        let mean = ps.iter().sum::<f64>() / n;
+        ps.iter().map(|p| (p - mean).powi(2)).sum::<f64>() / n
+    };
+    (0..map.levels.len()).fold(0, |best, l| if variance(l) > variance(best) { l } else { best })
 }
