@@ -53,7 +53,11 @@ pub fn risk_colour(p: f64) -> [u8; 3] {
         (1.0, [189.0, 0.0, 38.0]),
     ];
     let p = if p.is_finite() { p.clamp(0.0, 1.0) } else { 0.0 };
-    let i = STOPS.iter().rposition(|(x, _)| *x <= p).unwrap_or(0).min(STOPS.len() - 2);
+    let i = STOPS
+        .iter()
+        .rposition(|(x, _)| *x <= p)
+        .unwrap_or(0)
+        .min(STOPS.len() - 2);
     let ((x0, c0), (x1, c1)) = (STOPS[i], STOPS[i + 1]);
     let t = (p - x0) / (x1 - x0);
     [0, 1, 2].map(|k| (c0[k] + t * (c1[k] - c0[k])).round() as u8)
