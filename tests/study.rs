@@ -248,6 +248,18 @@ fn results_are_bit_identical_for_any_threads_and_shards_and_collect_reports_gaps
     // Running again does the missing case only; the failed one is finished business.
     let o = run_ok(&["study", "run", SMOKE, "--out", one.to_str().unwrap()]);
     assert!(stderr(&o).contains("71 already done, 1 to run"), "{}", stderr(&o));
+    // Unless it is asked for again: then it runs, and finishes as it did
+    // before it was made a failure, and the table is whole again.
+    let o = run_ok(&["study", "run", SMOKE, "--out", one.to_str().unwrap(), "--retry-failed"]);
+    assert!(stderr(&o).contains("71 already done, 1 to run"), "{}", stderr(&o));
+    run_ok(&["study", "collect", one.to_str().unwrap()]);
+    assert!(
+        read_json(&one.join("collect.json"))["failed"]
+            .as_array()
+            .unwrap()
+            .is_empty()
+    );
+    assert!(std::fs::read(one.join("cases.parquet")).unwrap() == std::fs::read(sharded.join("cases.parquet")).unwrap());
 }
 
 #[test]

@@ -24,6 +24,10 @@ pub struct RunArgs {
     /// Worker threads, one case each [default: all cores]; results do not depend on it.
     #[arg(long)]
     pub threads: Option<usize>,
+    /// Run again the cases that failed before (after a fix, say); without it
+    /// a failed case is done, as it would fail the same way again.
+    #[arg(long)]
+    pub retry_failed: bool,
     /// Run at most this many of the shard's unfinished cases, then stop (for trials).
     #[arg(long, value_name = "N")]
     pub limit: Option<u64>,
@@ -45,7 +49,8 @@ pub fn run(args: &RunArgs) -> anyhow::Result<()> {
     let dir = ResultDir::new(&args.out);
     dir.prepare(&StudyManifest::of(&plan))?;
 
-    // Resuming: a case whose result is there, for this same case, is done.
+    // Resuming: a case whose result is there, for this same case, is done
+    // (a failed one too, unless --retry-failed: the run is deterministic).
     let mine: Vec<u64> = (0..plan.len()).filter(|id| shard.contains(*id)).collect();
     let finished: Vec<bool> = mine
         .par_iter()
@@ -60,7 +65,7 @@ pub fn run(args: &RunArgs) -> anyhow::Result<()> {
                     dir.case_path(id).display()
                 );
             }
-            Ok(true)
+            Ok(!(args.retry_failed && existing.failure.is_some()))
         })
         .collect::<anyhow::Result<_>>()?;
     let mut pending: Vec<u64> = mine

@@ -24,7 +24,7 @@ pub struct StudyResults {
 
 fn read_json<T: DeserializeOwned>(path: &Path) -> anyhow::Result<T> {
     let bytes = std::fs::read(path).with_context(|| format!("cannot read {}", path.display()))?;
-    serde_json::from_slice(&bytes).with_context(|| format!("{} is not what `study collect` writes", path.display()))
+    serde_json::from_slice(&bytes).with_context(|| format!("{} is not what quakesway writes there", path.display()))
 }
 
 impl StudyResults {
