@@ -1,7 +1,7 @@
 use std::sync::Arc;
 
-use arrow_array::{ArrayRef, BooleanArray, Float64Array, RecordBatch, StringArray, UInt32Array, UInt64Array};
-use arrow_schema::{DataType, Field, Schema};
+use arrow_array::{Array, ArrayRef, BooleanArray, Float64Array, RecordBatch, StringArray, UInt32Array, UInt64Array};
+use arrow_schema::{Field, Schema};
 use quakesway_sim::runner::{ForcePeak, OperatorSummary};
 use quakesway_sim::study::{LevelMeasure, OperatorCoordinates};
 
@@ -48,29 +48,33 @@ fn s<'a>(r: &CaseRow<'a>) -> Option<&'a OperatorSummary> {
     r.summary()
 }
 
+/// A nullable column of `name`, its Arrow type that of the array `A`.
+fn column<T, A>(name: &str, rows: &[CaseRow], f: impl Fn(&CaseRow) -> Option<T>) -> Column
+where
+    A: Array + FromIterator<Option<T>> + 'static,
+{
+    let array: A = rows.iter().map(f).collect();
+    (Field::new(name, array.data_type().clone(), true), Arc::new(array))
+}
+
 fn f64_column(name: &str, rows: &[CaseRow], f: impl Fn(&CaseRow) -> Option<f64>) -> Column {
-    let array: Float64Array = rows.iter().map(f).collect();
-    (Field::new(name, DataType::Float64, true), Arc::new(array))
+    column::<_, Float64Array>(name, rows, f)
 }
 
 fn u64_column(name: &str, rows: &[CaseRow], f: impl Fn(&CaseRow) -> Option<u64>) -> Column {
-    let array: UInt64Array = rows.iter().map(f).collect();
-    (Field::new(name, DataType::UInt64, true), Arc::new(array))
+    column::<_, UInt64Array>(name, rows, f)
 }
 
 fn u32_column(name: &str, rows: &[CaseRow], f: impl Fn(&CaseRow) -> Option<u32>) -> Column {
-    let array: UInt32Array = rows.iter().map(f).collect();
-    (Field::new(name, DataType::UInt32, true), Arc::new(array))
+    column::<_, UInt32Array>(name, rows, f)
 }
 
 fn bool_column(name: &str, rows: &[CaseRow], f: impl Fn(&CaseRow) -> Option<bool>) -> Column {
-    let array: BooleanArray = rows.iter().map(f).collect();
-    (Field::new(name, DataType::Boolean, true), Arc::new(array))
+    column::<_, BooleanArray>(name, rows, f)
 }
 
 fn str_column(name: &str, rows: &[CaseRow], f: impl Fn(&CaseRow) -> Option<String>) -> Column {
-    let array: StringArray = rows.iter().map(f).collect();
-    (Field::new(name, DataType::Utf8, true), Arc::new(array))
+    column::<_, StringArray>(name, rows, f)
 }
 
 /// The table of `cases.parquet`: the case's coordinates, the operator's
