@@ -1,5 +1,5 @@
 use plotters::prelude::*;
-use quakesway_sim::study::{LevelMeasure, LognormalFragility};
+use quakesway_sim::study::{LevelMeasure, LognormalFragility, normal_cdf};
 
 use super::plot_canvas::{PLOT_FONT, PlotArea, plot_png};
 use super::{FragilityCurve, FragilityReport};
@@ -36,15 +36,29 @@ pub fn measure_label(measure: LevelMeasure) -> &'static str {
 fn band_at(fit: &LognormalFragility, x: f64) -> (f64, f64) {
     let z = (x / fit.median).ln() / fit.beta;
     let sd = (fit.ln_median_se.powi(2) + z * z * fit.beta_se.powi(2)).sqrt() / fit.beta;
-    let p = |z: f64| {
-        LognormalFragility {
-            median: 1.0,
-            beta: 1.0,
-            ..*fit
-        }
-        .probability(z.exp())
-    };
-    (p(z - BAND_Z * sd), p(z + BAND_Z * sd))
+    (normal_cdf(z - BAND_Z * sd), normal_cdf(z + BAND_Z * sd))
+}
+
+/// The x range a plot of `curves` shows: their levels and a tenth more on
+/// each side, kept above 0 (JMA intensity at 0 at the least); around the
+/// level when there is only one, `0..1` when there is none. The PNG and the
+/// editor's plot share it.
+pub fn level_axis(curves: &[&FragilityCurve], measure: LevelMeasure) -> (f64, f64) {
+    let levels = curves.iter().flat_map(|c| c.counts.iter().map(|n| n.level));
+    let (lo, hi) = levels.fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), x| (lo.min(x), hi.max(x)));
+    if lo.is_finite() && hi > lo {
+        let pad = 0.1 * (hi - lo);
+        let floor = if measure == LevelMeasure::JmaIntensity {
+            0.0
+        } else {
+            1e-6
+        };
+        ((lo - pad).max(floor), hi + pad)
+    } else if lo.is_finite() {
+        (0.9 * lo, 1.1 * lo.max(1e-6))
+    } else {
+        (0.0, 1.0)
+    }
 }
 
 /// `fragility.png`: on the left every outcome over all operators, on the
@@ -75,24 +89,7 @@ fn curves_chart(
     curves: &[&FragilityCurve],
     label: impl Fn(&FragilityCurve) -> String,
 ) -> anyhow::Result<()> {
-    let levels: Vec<f64> = curves.iter().flat_map(|c| c.counts.iter().map(|n| n.level)).collect();
-    let lo = levels.iter().copied().fold(f64::INFINITY, f64::min);
-    let hi = levels.iter().copied().fold(f64::NEG_INFINITY, f64::max);
-    let (lo, hi) = if lo.is_finite() && hi > lo {
-        let pad = 0.1 * (hi - lo);
-        (
-            (lo - pad).max(if measure == LevelMeasure::JmaIntensity {
-                0.0
-            } else {
-                1e-6
-            }),
-            hi + pad,
-        )
-    } else if lo.is_finite() {
-        (0.9 * lo, 1.1 * lo.max(1e-6))
-    } else {
-        (0.0, 1.0)
-    };
+    let (lo, hi) = level_axis(curves, measure);
     let mut chart = ChartBuilder::on(area)
         .caption(title, (PLOT_FONT, 26))
         .margin(16)

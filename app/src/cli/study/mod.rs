@@ -24,7 +24,7 @@ mod submit_command;
 pub use case_result::CaseResult;
 pub use case_runner::run_case;
 pub use case_table::{CaseRow, case_table};
-pub use fragility_plot::{fragility_png, measure_label};
+pub use fragility_plot::{fragility_png, level_axis, measure_label};
 pub use fragility_report::{FragilityCurve, FragilityReport};
 pub use parquet_file::write_parquet;
 pub use plot_canvas::risk_colour;

@@ -1,10 +1,10 @@
 use std::collections::BTreeMap;
 
-use quakesway_sim::injury::Severity;
 use quakesway_sim::study::LevelMeasure;
 use serde::{Deserialize, Serialize};
 
 use super::CaseRow;
+use super::fragility_report::OUTCOMES;
 
 /// `risk-map.json`: for the operators a study places on position grids, the
 /// fraction who fell and the fractions hurt at each severity (MODEL.md §8),
@@ -61,12 +61,18 @@ pub struct RiskAtLevel {
 }
 
 impl RiskMap {
+    /// The side of a cell's square, m: its grid's spacing.
+    pub fn cell_side_m(&self, cell: &RiskCell) -> f64 {
+        self.grids.get(cell.grid).map_or(1.0, |g| g.spacing_m)
+    }
+
     /// The map of the rows of finished cases.
     pub fn of(measure: LevelMeasure, grids: Vec<RiskGrid>, rows: &[CaseRow]) -> Self {
         let mut levels: Vec<f64> = rows.iter().map(|r| r.result.case.level).collect();
         levels.sort_by(f64::total_cmp);
         levels.dedup();
-        // (grid, iy, ix) → (operator, point, per level [cases, falls, minor, serious]).
+        // (grid, iy, ix) → (operator, point, per level [cases, then each of
+        // OUTCOMES in order: fell, minor or worse, serious]).
         type Tally = (String, [f64; 2], Vec<[u64; 4]>);
         let mut cells: BTreeMap<(usize, u32, u32), Tally> = BTreeMap::new();
         for r in rows {
@@ -81,9 +87,9 @@ impl RiskMap {
                 .or_insert_with(|| (p.operator.clone(), p.point_m, vec![[0; 4]; levels.len()]));
             let t = &mut entry.2[l];
             t[0] += 1;
-            t[1] += u64::from(s.fell);
-            t[2] += u64::from(s.injury.severity >= Severity::Minor);
-            t[3] += u64::from(s.injury.severity >= Severity::Serious);
+            for (k, (_, happened)) in OUTCOMES.iter().enumerate() {
+                t[k + 1] += u64::from(happened(s));
+            }
         }
         let cells = cells
             .into_iter()

@@ -79,7 +79,7 @@ fn plan_panel(
     // The cells under the room, so walls and furniture stay visible.
     for &(i, p) in values {
         let cell = &map.cells[i];
-        let half = 0.5 * map.grids.get(cell.grid).map_or(1.0, |g| g.spacing_m);
+        let half = 0.5 * map.cell_side_m(cell);
         let [x, y] = cell.point_m;
         let colour = if p.is_finite() {
             let [r, g, b] = risk_colour(p);

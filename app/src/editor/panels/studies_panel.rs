@@ -3,7 +3,7 @@ use std::path::PathBuf;
 use egui::{Color32, RichText, Ui};
 use egui_plot::{Legend, Line, Plot, PlotPoints, Points, VLine};
 
-use crate::cli::study::{FragilityCurve, RiskOutcome, measure_label};
+use crate::cli::study::{FragilityCurve, RiskOutcome, level_axis, measure_label};
 use crate::editor::EditorApp;
 use crate::editor::study::StudyView;
 
@@ -47,12 +47,12 @@ pub fn studies_panel_ui(ui: &mut Ui, app: &mut EditorApp) {
         measure_label(results.manifest.measure)
     ));
     if let Some(scenario) = &results.scenario {
-        let real = |p: &std::path::Path| std::fs::canonicalize(p).unwrap_or_else(|_| p.to_owned());
+        // The study's scenario is canonical already (StudyResults::open).
         let same = app
             .files
             .scenario_path
             .as_ref()
-            .is_some_and(|p| real(p) == real(scenario));
+            .is_some_and(|p| std::fs::canonicalize(p).unwrap_or_else(|_| p.clone()) == *scenario);
         if !same {
             ui.colored_label(
                 ui.visuals().warn_fg_color,
@@ -81,11 +81,7 @@ fn fragility_plot_ui(ui: &mut Ui, view: &StudyView) {
         .iter()
         .filter(|c| c.group == "overall")
         .collect();
-    let levels: Vec<f64> = curves.iter().flat_map(|c| c.counts.iter().map(|n| n.level)).collect();
-    let lo = levels.iter().copied().fold(f64::INFINITY, f64::min);
-    let hi = levels.iter().copied().fold(f64::NEG_INFINITY, f64::max);
-    let pad = if hi > lo { 0.1 * (hi - lo) } else { 0.5 };
-    let (lo, hi) = (lo - pad, hi + pad);
+    let (lo, hi) = level_axis(&curves, view.results.manifest.measure);
     Plot::new("study fragility")
         .height(200.0)
         .legend(Legend::default())

@@ -51,13 +51,12 @@ impl StudyView {
         map.cells
             .iter()
             .map(|c| {
-                let spacing = map.grids.get(c.grid).map_or(1.0, |g| g.spacing_m);
                 let p = c
                     .by_level
                     .get(self.level)
                     .filter(|at| at.cases > 0)
                     .map(|at| self.outcome.of(at));
-                (c, spacing, p)
+                (c, map.cell_side_m(c), p)
             })
             .collect()
     }
