@@ -64,6 +64,7 @@ impl PlaneController {
     }
 
     /// The control for state `x` and reference `r`, both `(ξ, θ1, θ2, ξ̇, θ̇1, θ̇2)`.
+    #[inline]
     pub fn control(&self, x: &[f64; 6], r: &[f64; 6]) -> ControlOutput {
         let mut fc = 0.0;
         let mut tau = 0.0;

@@ -1,5 +1,6 @@
 //! One operator: body parameters, the two planar pendulums and their 3D combination (MODEL.md §2).
 
+mod angle_sin_cos;
 mod body;
 mod contact_formulation;
 mod kinetic_energy;
@@ -10,6 +11,7 @@ mod plane_coefficients;
 mod plane_dynamics;
 mod plane_params;
 
+pub use angle_sin_cos::angle_sin_cos;
 pub use body::{Body, Stature};
 pub use contact_formulation::ContactFormulation;
 pub use kinetic_energy::KineticEnergy;

@@ -1,6 +1,6 @@
 use glam::{DVec2, DVec3};
 
-use super::{OperatorState, PlaneState};
+use super::{OperatorState, PlaneState, angle_sin_cos};
 
 /// Sines and cosines of one plane's angles.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -18,8 +18,8 @@ pub struct PlaneTrig {
 impl PlaneTrig {
     /// The trigonometry of `state`'s angles.
     pub fn of(state: &PlaneState) -> Self {
-        let (sin1, cos1) = state.theta1_rad.sin_cos();
-        let (sin2, cos2) = state.theta2_rad.sin_cos();
+        let (sin1, cos1) = angle_sin_cos(state.theta1_rad);
+        let (sin2, cos2) = angle_sin_cos(state.theta2_rad);
         Self { sin1, cos1, sin2, cos2 }
     }
 }

@@ -54,6 +54,7 @@ pub fn plane_accelerations(
 
 /// [`plane_accelerations`] with the sines and cosines of the state's angles
 /// already at hand.
+#[inline]
 pub fn plane_accelerations_with_trig(
     c: &PlaneCoefficients,
     kinetic_energy: KineticEnergy,
@@ -122,6 +123,7 @@ pub fn plane_accelerations_with_trig(
 /// Solves `M x = b` for a symmetric positive definite 3×3 `M` given as its
 /// upper triangle `[m11, m12, m13, m22, m23, m33]`, by LDLᵀ: no pivoting is
 /// needed and it is cheaper than a general inverse on the hot path.
+#[inline]
 pub(crate) fn solve_spd3(m: [f64; 6], b: [f64; 3]) -> [f64; 3] {
     let [m11, m12, m13, m22, m23, m33] = m;
     let d1 = m11;

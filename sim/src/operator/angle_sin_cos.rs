@@ -1,0 +1,106 @@
+//! The sine and cosine of a body's joint angles, on the hot path.
+
+use std::f64::consts::FRAC_PI_4;
+
+/// `(sin x, cos x)` of an angle in radians.
+///
+/// Every step of every operator needs the sines and cosines of its four
+/// joint angles (MODEL.md §2.1), and in a profile libm's `sincos` was the
+/// largest single cost of a standing operator's step (BENCHMARKS.md): it
+/// reduces any argument, and saves and restores the floating-point
+/// environment on every call. An upright or leaning body's angles stay well
+/// inside ±π/4, where no reduction is needed, so there this evaluates the
+/// kernel polynomials of fdlibm (FreeBSD msun `k_sin.c` and `k_cos.c`, Sun
+/// Microsystems, 1993), whose error is below one unit in the last place.
+/// Beyond ±π/4 (a body far into its fall), and for NaN, it is libm's.
+///
+/// Plain multiplications and additions, no fused ones: the same bits on
+/// every machine.
+#[inline]
+pub fn angle_sin_cos(x: f64) -> (f64, f64) {
+    // Below 2⁻²⁷, sin x is x and cos x is 1 to the last bit (fdlibm's
+    // kernels return them there too, which keeps −0.0's sign).
+    const TINY: f64 = 7.450_580_596_923_828e-9;
+    if x.abs() < TINY {
+        (x, 1.0)
+    } else if x.abs() <= FRAC_PI_4 {
+        (kernel_sin(x), kernel_cos(x))
+    } else {
+        x.sin_cos()
+    }
+}
+
+/// fdlibm `__kernel_sin(x, 0, 0)`, for |x| ≤ π/4, with its coefficients'
+/// bits (and, after them, the decimals it prints).
+#[inline]
+fn kernel_sin(x: f64) -> f64 {
+    const S1: f64 = f64::from_bits(0xbfc5_5555_5555_5549); // -1.66666666666666324348e-1
+    const S2: f64 = f64::from_bits(0x3f81_1111_1110_f8a6); // 8.33333333332248946124e-3
+    const S3: f64 = f64::from_bits(0xbf2a_01a0_19c1_61d5); // -1.98412698298579493134e-4
+    const S4: f64 = f64::from_bits(0x3ec7_1de3_57b1_fe7d); // 2.75573137070700676789e-6
+    const S5: f64 = f64::from_bits(0xbe5a_e5e6_8a2b_9ceb); // -2.50507602534068634195e-8
+    const S6: f64 = f64::from_bits(0x3de5_d93a_5acf_d57c); // 1.58969099521155010221e-10
+    let z = x * x;
+    let w = z * z;
+    let r = S2 + z * (S3 + z * S4) + z * w * (S5 + z * S6);
+    let v = z * x;
+    x + v * (S1 + z * r)
+}
+
+/// fdlibm `__kernel_cos(x, 0)`, for |x| ≤ π/4, likewise.
+#[inline]
+fn kernel_cos(x: f64) -> f64 {
+    const C1: f64 = f64::from_bits(0x3fa5_5555_5555_554c); // 4.16666666666666019037e-2
+    const C2: f64 = f64::from_bits(0xbf56_c16c_16c1_5177); // -1.38888888888741095749e-3
+    const C3: f64 = f64::from_bits(0x3efa_01a0_19cb_1590); // 2.48015872894767294178e-5
+    const C4: f64 = f64::from_bits(0xbe92_7e4f_809c_52ad); // -2.75573143513906633035e-7
+    const C5: f64 = f64::from_bits(0x3e21_ee9e_bdb4_b1c4); // 2.08757232129817482790e-9
+    const C6: f64 = f64::from_bits(0xbda8_fae9_be88_38d4); // -1.13596475577881948265e-11
+    let z = x * x;
+    let w = z * z;
+    let r = z * (C1 + z * (C2 + z * C3)) + w * w * (C4 + z * (C5 + z * C6));
+    let hz = 0.5 * z;
+    let w = 1.0 - hz;
+    w + (((1.0 - w) - hz) + z * r)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::angle_sin_cos;
+
+    /// Distance in units in the last place between two finite doubles of
+    /// the same sign.
+    fn ulps(a: f64, b: f64) -> u64 {
+        (a.to_bits() as i64 - b.to_bits() as i64).unsigned_abs()
+    }
+
+    #[test]
+    fn within_one_ulp_of_libm_inside_a_quarter_turn() {
+        let n = 200_000;
+        let mut worst = (0, 0);
+        for i in 0..=n {
+            // Dense over ±π/4, and the tiny angles of a body at rest.
+            let x = std::f64::consts::FRAC_PI_4 * (2.0 * f64::from(i) / f64::from(n) - 1.0);
+            for x in [x, x * 1e-6] {
+                let (s, c) = angle_sin_cos(x);
+                let (s0, c0) = x.sin_cos();
+                if s0 != 0.0 {
+                    worst.0 = worst.0.max(ulps(s, s0));
+                }
+                worst.1 = worst.1.max(ulps(c, c0));
+            }
+        }
+        assert!(worst.0 <= 1 && worst.1 <= 1, "worst ulps (sin, cos): {worst:?}");
+    }
+
+    #[test]
+    fn libm_beyond_a_quarter_turn_and_for_nan() {
+        for x in [0.786, -1.2, 3.0, 100.0] {
+            assert_eq!(angle_sin_cos(x), x.sin_cos());
+        }
+        let (s, c) = angle_sin_cos(f64::NAN);
+        assert!(s.is_nan() && c.is_nan());
+        assert_eq!(angle_sin_cos(0.0), (0.0, 1.0));
+        assert_eq!(angle_sin_cos(-0.0).0.to_bits(), (-0.0_f64).to_bits());
+    }
+}
