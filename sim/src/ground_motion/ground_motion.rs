@@ -45,11 +45,14 @@ impl GroundMotion {
         if !pos.is_finite() {
             return DVec3::ZERO;
         }
-        let floor = pos.floor();
-        let frac = pos - floor;
         // Saturating float-to-int conversion: huge times map to usize::MAX and
-        // fall past every component's end.
-        let i = floor as usize;
+        // fall past every component's end. `pos` is finite and not negative,
+        // so truncation is its floor, and below 2⁵³ `i as f64` is that floor
+        // exactly; above it `pos` is a whole number (and past any record's
+        // end). `f64::floor` is a libm call on the baseline x86-64 target, and
+        // this runs at every step.
+        let i = pos as usize;
+        let frac = pos - i as f64;
         let at = |c: &Vec<f64>| -> f64 {
             let Some(&a0) = c.get(i) else {
                 return 0.0;
