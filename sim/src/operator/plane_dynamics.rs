@@ -121,24 +121,26 @@ pub fn plane_accelerations_with_trig(
 }
 
 /// Solves `M x = b` for a symmetric positive definite 3×3 `M` given as its
-/// upper triangle `[m11, m12, m13, m22, m23, m33]`, by LDLᵀ: no pivoting is
-/// needed and it is cheaper than a general inverse on the hot path.
+/// upper triangle `[m11, m12, m13, m22, m23, m33]`.
 #[inline]
 pub(crate) fn solve_spd3(m: [f64; 6], b: [f64; 3]) -> [f64; 3] {
+    // Cramer's rule through the adjugate: one division where LDLᵀ had six in
+    // a dependent chain, whose latency was the largest single cost of a
+    // contact step (BENCHMARKS.md). The mass matrix is symmetric positive
+    // definite and well conditioned (MODEL.md §2.1), so nothing is lost.
     let [m11, m12, m13, m22, m23, m33] = m;
-    let d1 = m11;
-    let l21 = m12 / d1;
-    let l31 = m13 / d1;
-    let d2 = m22 - l21 * m12;
-    let l32 = (m23 - l31 * m12) / d2;
-    let d3 = m33 - l31 * m13 - l32 * l32 * d2;
-    let y1 = b[0];
-    let y2 = b[1] - l21 * y1;
-    let y3 = b[2] - l31 * y1 - l32 * y2;
-    let x3 = y3 / d3;
-    let x2 = y2 / d2 - l32 * x3;
-    let x1 = y1 / d1 - l21 * x2 - l31 * x3;
-    [x1, x2, x3]
+    let a11 = m22 * m33 - m23 * m23;
+    let a12 = m13 * m23 - m12 * m33;
+    let a13 = m12 * m23 - m13 * m22;
+    let a22 = m11 * m33 - m13 * m13;
+    let a23 = m12 * m13 - m11 * m23;
+    let a33 = m11 * m22 - m12 * m12;
+    let inv_det = 1.0 / (m11 * a11 + m12 * a12 + m13 * a13);
+    [
+        (a11 * b[0] + a12 * b[1] + a13 * b[2]) * inv_det,
+        (a12 * b[0] + a22 * b[1] + a23 * b[2]) * inv_det,
+        (a13 * b[0] + a23 * b[1] + a33 * b[2]) * inv_det,
+    ]
 }
 
 #[cfg(test)]
