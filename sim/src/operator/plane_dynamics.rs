@@ -54,7 +54,10 @@ pub fn plane_accelerations(
 
 /// [`plane_accelerations`] with the sines and cosines of the state's angles
 /// already at hand.
-#[inline]
+// Always inlined into the rates: returned through memory, its accelerations
+// were read back in 16-byte loads from 8-byte stores (a store-forwarding
+// stall), and the rates' two planes could not overlap their arithmetic.
+#[inline(always)]
 pub fn plane_accelerations_with_trig(
     c: &PlaneCoefficients,
     kinetic_energy: KineticEnergy,
