@@ -22,11 +22,15 @@ pub struct Frame {
 }
 
 impl Frame {
-    /// Whether `sink` asked for this frame: every sink gets the output rate;
+    /// Whether `sink` asked for this frame: every sink that wants frames at
+    /// all ([`super::FrameSink::wants_frames`]) gets the output rate;
     /// the steps in between go to those that want every step, and, while a
     /// contact is active, to those that want every step of a contact.
     pub fn is_for(&self, sink: &dyn super::FrameSink) -> bool {
-        self.on_output_rate || sink.every_step() || (!self.contacts.is_empty() && sink.every_step_during_contact())
+        sink.wants_frames()
+            && (self.on_output_rate
+                || sink.every_step()
+                || (!self.contacts.is_empty() && sink.every_step_during_contact()))
     }
 }
 

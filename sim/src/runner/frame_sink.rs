@@ -28,6 +28,15 @@ pub trait FrameSink: Send {
         false
     }
 
+    /// Whether to receive frames at all. A sink that keeps only events and
+    /// the summary says no, and the runner then does not build them: a
+    /// crowd's frame is every operator's state, and building one at the
+    /// output rate was a fiftieth of a 1000-operator benchmark, on one thread
+    /// while the others waited (BENCHMARKS.md).
+    fn wants_frames(&self) -> bool {
+        true
+    }
+
     /// After the last step.
     fn end(&mut self, _summary: &Summary) {}
 }
@@ -38,6 +47,9 @@ pub struct NullSink;
 
 impl FrameSink for NullSink {
     fn frame(&mut self, _frame: &Frame) {}
+    fn wants_frames(&self) -> bool {
+        false
+    }
 }
 
 /// Feeds every frame and event to two sinks.
@@ -70,6 +82,9 @@ impl FrameSink for TeeSink<'_> {
     }
     fn every_step(&self) -> bool {
         self.first.every_step() || self.second.every_step()
+    }
+    fn wants_frames(&self) -> bool {
+        self.first.wants_frames() || self.second.wants_frames()
     }
     fn end(&mut self, summary: &Summary) {
         self.first.end(summary);
