@@ -60,66 +60,56 @@ const PIO2_1T: f64 = f64::from_bits(0x3dd0_b461_1a62_6331);
 /// the 33-bit reduction.
 const PIO2_HIGH_WORD: u64 = 0x3ff9_21fb;
 
-/// fdlibm `__kernel_sin(x, 0, 0)`, for |x| ≤ π/4, with its coefficients'
-/// bits (and, after them, the decimals it prints).
+/// fdlibm's sine kernel coefficients (k_sin.c), as bits, with the decimals it
+/// prints after them.
+const S1: f64 = f64::from_bits(0xbfc5_5555_5555_5549); // -1.66666666666666324348e-1
+const S2: f64 = f64::from_bits(0x3f81_1111_1110_f8a6); // 8.33333333332248946124e-3
+const S3: f64 = f64::from_bits(0xbf2a_01a0_19c1_61d5); // -1.98412698298579493134e-4
+const S4: f64 = f64::from_bits(0x3ec7_1de3_57b1_fe7d); // 2.75573137070700676789e-6
+const S5: f64 = f64::from_bits(0xbe5a_e5e6_8a2b_9ceb); // -2.50507602534068634195e-8
+const S6: f64 = f64::from_bits(0x3de5_d93a_5acf_d57c); // 1.58969099521155010221e-10
+/// fdlibm's cosine kernel coefficients (k_cos.c), likewise.
+const C1: f64 = f64::from_bits(0x3fa5_5555_5555_554c); // 4.16666666666666019037e-2
+const C2: f64 = f64::from_bits(0xbf56_c16c_16c1_5177); // -1.38888888888741095749e-3
+const C3: f64 = f64::from_bits(0x3efa_01a0_19cb_1590); // 2.48015872894767294178e-5
+const C4: f64 = f64::from_bits(0xbe92_7e4f_809c_52ad); // -2.75573143513906633035e-7
+const C5: f64 = f64::from_bits(0x3e21_ee9e_bdb4_b1c4); // 2.08757232129817482790e-9
+const C6: f64 = f64::from_bits(0xbda8_fae9_be88_38d4); // -1.13596475577881948265e-11
+
+/// fdlibm `__kernel_sin(x, 0, 0)`, for |x| ≤ π/4.
 #[inline]
 fn kernel_sin(x: f64) -> f64 {
-    const S1: f64 = f64::from_bits(0xbfc5_5555_5555_5549); // -1.66666666666666324348e-1
-    const S2: f64 = f64::from_bits(0x3f81_1111_1110_f8a6); // 8.33333333332248946124e-3
-    const S3: f64 = f64::from_bits(0xbf2a_01a0_19c1_61d5); // -1.98412698298579493134e-4
-    const S4: f64 = f64::from_bits(0x3ec7_1de3_57b1_fe7d); // 2.75573137070700676789e-6
-    const S5: f64 = f64::from_bits(0xbe5a_e5e6_8a2b_9ceb); // -2.50507602534068634195e-8
-    const S6: f64 = f64::from_bits(0x3de5_d93a_5acf_d57c); // 1.58969099521155010221e-10
-    let z = x * x;
-    let w = z * z;
-    let r = S2 + z * (S3 + z * S4) + z * w * (S5 + z * S6);
-    let v = z * x;
+    let (z, v, r) = sin_terms(x);
     x + v * (S1 + z * r)
-}
-
-/// fdlibm `__kernel_cos(x, 0)`, for |x| ≤ π/4, likewise.
-#[inline]
-fn kernel_cos(x: f64) -> f64 {
-    const C1: f64 = f64::from_bits(0x3fa5_5555_5555_554c); // 4.16666666666666019037e-2
-    const C2: f64 = f64::from_bits(0xbf56_c16c_16c1_5177); // -1.38888888888741095749e-3
-    const C3: f64 = f64::from_bits(0x3efa_01a0_19cb_1590); // 2.48015872894767294178e-5
-    const C4: f64 = f64::from_bits(0xbe92_7e4f_809c_52ad); // -2.75573143513906633035e-7
-    const C5: f64 = f64::from_bits(0x3e21_ee9e_bdb4_b1c4); // 2.08757232129817482790e-9
-    const C6: f64 = f64::from_bits(0xbda8_fae9_be88_38d4); // -1.13596475577881948265e-11
-    let z = x * x;
-    let w = z * z;
-    let r = z * (C1 + z * (C2 + z * C3)) + w * w * (C4 + z * (C5 + z * C6));
-    let hz = 0.5 * z;
-    let w = 1.0 - hz;
-    w + (((1.0 - w) - hz) + z * r)
 }
 
 /// fdlibm `__kernel_sin(x, y, 1)`: the sine of `x + y`, |x + y| ≤ π/4, with
 /// `y` the tail of a reduced argument.
 #[inline]
 fn kernel_sin_tail(x: f64, y: f64) -> f64 {
-    const S1: f64 = f64::from_bits(0xbfc5_5555_5555_5549);
-    const S2: f64 = f64::from_bits(0x3f81_1111_1110_f8a6);
-    const S3: f64 = f64::from_bits(0xbf2a_01a0_19c1_61d5);
-    const S4: f64 = f64::from_bits(0x3ec7_1de3_57b1_fe7d);
-    const S5: f64 = f64::from_bits(0xbe5a_e5e6_8a2b_9ceb);
-    const S6: f64 = f64::from_bits(0x3de5_d93a_5acf_d57c);
-    let z = x * x;
-    let w = z * z;
-    let r = S2 + z * (S3 + z * S4) + z * w * (S5 + z * S6);
-    let v = z * x;
+    let (z, v, r) = sin_terms(x);
     x - ((z * (0.5 * y - v * r) - y) - v * S1)
 }
 
-/// fdlibm `__kernel_cos(x, y)`: the cosine of `x + y`, likewise.
+/// `x²`, `x³` and the sine kernel's polynomial beyond its first term.
+#[inline]
+fn sin_terms(x: f64) -> (f64, f64, f64) {
+    let z = x * x;
+    let w = z * z;
+    (z, z * x, S2 + z * (S3 + z * S4) + z * w * (S5 + z * S6))
+}
+
+/// fdlibm `__kernel_cos(x)`, for |x| ≤ π/4: the tail form with no tail,
+/// which gives the same bits (`z·r − x·0` is `z·r` but for the sign of a
+/// zero that the sum with a number near 1 then loses).
+#[inline]
+fn kernel_cos(x: f64) -> f64 {
+    kernel_cos_tail(x, 0.0)
+}
+
+/// fdlibm `__kernel_cos(x, y)`: the cosine of `x + y`, |x + y| ≤ π/4.
 #[inline]
 fn kernel_cos_tail(x: f64, y: f64) -> f64 {
-    const C1: f64 = f64::from_bits(0x3fa5_5555_5555_554c);
-    const C2: f64 = f64::from_bits(0xbf56_c16c_16c1_5177);
-    const C3: f64 = f64::from_bits(0x3efa_01a0_19cb_1590);
-    const C4: f64 = f64::from_bits(0xbe92_7e4f_809c_52ad);
-    const C5: f64 = f64::from_bits(0x3e21_ee9e_bdb4_b1c4);
-    const C6: f64 = f64::from_bits(0xbda8_fae9_be88_38d4);
     let z = x * x;
     let w = z * z;
     let r = z * (C1 + z * (C2 + z * C3)) + w * w * (C4 + z * (C5 + z * C6));
