@@ -54,9 +54,10 @@ pub fn plane_accelerations(
 
 /// [`plane_accelerations`] with the sines and cosines of the state's angles
 /// already at hand.
-// Always inlined into the rates: returned through memory, its accelerations
-// were read back in 16-byte loads from 8-byte stores (a store-forwarding
-// stall), and the rates' two planes could not overlap their arithmetic.
+// Always inlined into the rates: not inlined, its accelerations came back
+// through memory, and `perf annotate` put a quarter of the rates' samples on
+// the two instructions that read them back; inlined, Case B and the standing
+// record ran a few per cent faster in interleaved runs (BENCHMARKS.md).
 #[inline(always)]
 pub fn plane_accelerations_with_trig(
     c: &PlaneCoefficients,
@@ -128,9 +129,9 @@ pub fn plane_accelerations_with_trig(
 #[inline]
 pub(crate) fn solve_spd3(m: [f64; 6], b: [f64; 3]) -> [f64; 3] {
     // Cramer's rule through the adjugate: one division where LDLᵀ had six in
-    // a dependent chain, whose latency was the largest single cost of a
-    // contact step (BENCHMARKS.md). The mass matrix is symmetric positive
-    // definite and well conditioned (MODEL.md §2.1), so nothing is lost.
+    // a dependent chain, whose `divsd` was a fifth of this function's samples
+    // in a perf profile of Case B (BENCHMARKS.md). The mass matrix is
+    // symmetric positive definite and well conditioned (MODEL.md §2.1).
     let [m11, m12, m13, m22, m23, m33] = m;
     let a11 = m22 * m33 - m23 * m23;
     let a12 = m13 * m23 - m12 * m33;

@@ -31,8 +31,8 @@ pub trait FrameSink: Send {
     /// Whether to receive frames at all. A sink that keeps only events and
     /// the summary says no, and the runner then does not build them: a
     /// crowd's frame is every operator's state, and building one at the
-    /// output rate was a fiftieth of a 1000-operator benchmark, on one thread
-    /// while the others waited (BENCHMARKS.md).
+    /// output rate was about 1.6 % of a 1000-operator benchmark's samples,
+    /// on one thread while the others waited.
     fn wants_frames(&self) -> bool {
         true
     }

@@ -118,8 +118,9 @@ fn time(
     let runs = operator_steps.div_ceil(n * steps).max(1);
     // The summary's JMA intensity of the record (MODEL.md §5) is a property
     // of the input, computed once per resolved scenario: at the first run's
-    // end it would be timed as the simulation's (a sixth of a standing
-    // operator's single run), so it is computed before the clock starts.
+    // end it would be timed as the simulation's (an eighth of the
+    // instructions of a standing operator's single run), so it is computed
+    // before the clock starts.
     scenario.jma_intensity();
     let mut wall_secs = 0.0;
     let mut summary = None;
