@@ -98,13 +98,6 @@ impl Simulation {
     /// threads cost more than they save.
     pub const PARALLEL_MIN_OPERATORS: usize = 64;
 
-    /// At most this many operators go to a thread at once. Their costs
-    /// differ by fifty times (a walker speeding up follows its reference at
-    /// every contact step of a coarse one, a standing operator does not),
-    /// and rayon's default split of a crowd into four quarters left one
-    /// thread idle while the other finished a heavy quarter.
-    pub const PARALLEL_CHUNK_OPERATORS: usize = 16;
-
     /// A simulation of a resolved scenario at time 0.
     pub fn new(scenario: Arc<ResolvedScenario>) -> Result<Self, ControlError> {
         // Like bodies share their controllers: a crowd of default bodies
@@ -419,7 +412,6 @@ impl Simulation {
                     .zip(advanced.par_iter_mut())
                     .zip(bodies.par_iter_mut())
                     .enumerate()
-                    .with_max_len(Self::PARALLEL_CHUNK_OPERATORS)
                     .for_each(advance)
             };
             match &self.pool {

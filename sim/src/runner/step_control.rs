@@ -1,7 +1,7 @@
 use rayon::prelude::*;
 
+use super::SimOperator;
 use super::operator_step::OperatorStep;
-use super::{SimOperator, Simulation};
 use crate::contact::{ContactBody, ContactSet};
 use crate::obstacle::ObstacleSet;
 use crate::operator::{OperatorMode, ParticleKind};
@@ -133,7 +133,6 @@ impl StepControl {
             operators
                 .par_iter()
                 .zip(self.fine.par_iter_mut().zip(self.reach_m.par_iter_mut()))
-                .with_max_len(Simulation::PARALLEL_CHUNK_OPERATORS)
                 .for_each(own);
         } else {
             operators
