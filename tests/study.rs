@@ -9,7 +9,7 @@ mod compare;
 mod slurm_cluster;
 mod support;
 
-use std::path::Path;
+use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
 
 use parquet::arrow::arrow_reader::ParquetRecordBatchReaderBuilder;
@@ -17,6 +17,16 @@ use serde_json::Value;
 use support::{quakesway, quakesway_command, repo, stderr};
 
 const SMOKE: &str = "studies/smoke.ron";
+
+/// The smoke study, changed by `edit`, written into `dir` as `name`, with
+/// its relative paths (relative to the study's file) made absolute.
+fn smoke_study_in(dir: &Path, name: &str, edit: impl FnOnce(String) -> String) -> PathBuf {
+    let text = edit(std::fs::read_to_string(repo().join(SMOKE)).unwrap())
+        .replace("\"../", &format!("\"{}/", repo().display()));
+    let path = dir.join(name);
+    std::fs::write(&path, text).unwrap();
+    path
+}
 
 fn stdout(o: &std::process::Output) -> String {
     String::from_utf8_lossy(&o.stdout).into_owned()
@@ -33,7 +43,7 @@ fn read_json(path: &Path) -> Value {
 }
 
 /// Every case file of a result directory.
-fn case_files(dir: &Path) -> Vec<std::path::PathBuf> {
+fn case_files(dir: &Path) -> Vec<PathBuf> {
     let mut out = Vec::new();
     let Ok(groups) = std::fs::read_dir(dir.join("cases")) else {
         return out;
@@ -67,12 +77,9 @@ fn plan_counts_the_cases_estimates_the_cost_and_lists_the_first() {
 #[test]
 fn a_bad_study_is_refused_before_any_case_runs_naming_the_field() {
     let dir = tempfile::tempdir().unwrap();
-    let text = std::fs::read_to_string(repo().join(SMOKE))
-        .unwrap()
-        .replace("spacing_m: 1.0", "spacing_m: -1.0")
-        .replace("\"../", &format!("\"{}/", repo().display()));
-    let study = dir.path().join("bad.ron");
-    std::fs::write(&study, text).unwrap();
+    let study = smoke_study_in(dir.path(), "bad.ron", |t| {
+        t.replace("spacing_m: 1.0", "spacing_m: -1.0")
+    });
     let out = dir.path().join("out");
     let o = quakesway(&["study", "run", study.to_str().unwrap(), "--out", out.to_str().unwrap()]);
     assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
@@ -423,11 +430,7 @@ fn submit_k8s_writes_an_indexed_job() {
         assert!(stderr(&o).contains("--mount-path"), "{}", stderr(&o));
     }
     // The study and its output on one volume.
-    let study = tmp.path().join("smoke.ron");
-    let text = std::fs::read_to_string(repo().join(SMOKE))
-        .unwrap()
-        .replace("\"../", &format!("\"{}/", repo().display()));
-    std::fs::write(&study, text).unwrap();
+    let study = smoke_study_in(tmp.path(), "smoke.ron", |t| t);
     let o = run_ok(&[
         "study",
         "submit",

@@ -35,6 +35,26 @@ fn shows(h: &egui_kittest::Harness<'_, quakesway_app::editor::EditorApp>, text: 
     h.query_all_by_label_contains(text).next().is_some()
 }
 
+/// Chooses level `level` (the `index`-th of `risk-map.json`), checks that
+/// the tab lists its worst cell and that the plan's overlay is of it, and
+/// returns that cell's text.
+fn choose_level(
+    h: &mut egui_kittest::Harness<'_, quakesway_app::editor::EditorApp>,
+    map: &serde_json::Value,
+    level: &'static str,
+    index: usize,
+) -> String {
+    click_in_view(h, level);
+    let worst = worst_cell_text(map, index);
+    assert!(shows(h, &worst), "{worst}");
+    let title = h.state().study_overlay_title();
+    assert!(
+        title.is_some_and(|t| t.ends_with(&format!("intensity {level}"))),
+        "{title:?}"
+    );
+    worst
+}
+
 /// The largest P(fall) of any cell at level `l` of `risk-map.json`, as the tab prints it.
 fn worst_cell_text(map: &serde_json::Value, l: usize) -> String {
     let worst = map["cells"]
@@ -62,25 +82,10 @@ fn the_studies_tab_opens_a_collected_study_and_shows_its_risk_map_at_the_chosen_
     // The study's own scenario is open: no warning about another room.
     assert!(h.query_by_label("Open the study's scenario").is_none());
     // It lists the worst cells at the level chosen.
-    click_in_view(&mut h, "7");
+    let at_7 = choose_level(&mut h, &map, "7", 2);
     assert!(h.query_by_label("The most dangerous of 6 cells:").is_some());
-    let at_7 = worst_cell_text(&map, 2);
-    assert!(shows(&h, &at_7), "{at_7}");
-    assert!(
-        h.state()
-            .study_overlay_title()
-            .is_some_and(|t| t.ends_with("intensity 7"))
-    );
-
-    click_in_view(&mut h, "5");
-    let at_5 = worst_cell_text(&map, 0);
+    let at_5 = choose_level(&mut h, &map, "5", 0);
     assert_ne!(at_5, at_7, "the smoke study's worst cell differs between JMA 5 and 7");
-    assert!(shows(&h, &at_5), "{at_5}");
-    assert!(
-        h.state()
-            .study_overlay_title()
-            .is_some_and(|t| t.ends_with("intensity 5"))
-    );
 
     // Turning the overlay off leaves the plan without it.
     click_in_view(&mut h, "Show on the plan");

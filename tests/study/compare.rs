@@ -9,17 +9,13 @@ use crate::support::{quakesway, repo, stderr};
 
 /// The smoke study with its scenario swapped for `scenario`, written into `dir`.
 fn smoke_on(dir: &Path, scenario: &Path, levels: &str) -> PathBuf {
-    let text = std::fs::read_to_string(repo().join("studies/smoke.ron"))
-        .unwrap()
-        .replace("\"../data/", &format!("\"{}/data/", repo().display()))
-        .replace(
+    crate::smoke_study_in(dir, "smoke.ron", |text| {
+        text.replace(
             "\"../scenarios/standing-el-centro.ron\"",
             &format!("\"{}\"", scenario.display()),
         )
-        .replace("JmaIntensity([5.0, 6.0, 7.0])", levels);
-    let path = dir.join("smoke.ron");
-    std::fs::write(&path, text).unwrap();
-    path
+        .replace("JmaIntensity([5.0, 6.0, 7.0])", levels)
+    })
 }
 
 fn run_and_collect(study: &Path, out: &Path) {
