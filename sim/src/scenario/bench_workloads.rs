@@ -2,7 +2,7 @@
 //! `profile_case` example (for callgrind) build the same scenarios from here.
 
 use crate::ground_motion::{DEFAULT_SEED, SyntheticPreset};
-use crate::scenario::{Furniture, FurnitureKind, GroundMotionSpec, Layout, LayoutSource, OperatorSpec, Scenario, Wall};
+use crate::scenario::{Furniture, FurnitureKind, GroundMotionSpec, Layout, LayoutSource, OperatorSpec, Scenario};
 
 /// One operator standing through the whole tohoku-like record.
 pub fn standing_record() -> Scenario {
@@ -57,14 +57,7 @@ pub fn crowd(n: usize, steps: u64) -> Scenario {
     let mut layout = Layout::open_floor([width + 0.4, depth + 0.4]);
     layout.name = "dense crowd".to_owned();
     let (x0, y0, x1, y1) = (0.1, 0.1, width + 0.3, depth + 0.3);
-    for (name, a, b) in [
-        ("south", [x0, y0], [x1, y0]),
-        ("east", [x1, y0], [x1, y1]),
-        ("north", [x1, y1], [x0, y1]),
-        ("west", [x0, y1], [x0, y0]),
-    ] {
-        layout.walls.push(Wall::new(name, a, b));
-    }
+    layout.enclose([x0, y0], [x1, y1], ["south", "east", "north", "west"]);
     let mut operators = Vec::with_capacity(n);
     let mut y = y0 + 0.6;
     for b in 0..bands {

@@ -156,6 +156,17 @@ impl Layout {
         }
     }
 
+    /// Adds four walls around the rectangle from `min_m` to `max_m`, south,
+    /// east, north and west, each running anticlockwise, named `names` in
+    /// that order.
+    pub fn enclose(&mut self, min_m: [f64; 2], max_m: [f64; 2], names: [&str; 4]) {
+        let ([x0, y0], [x1, y1]) = (min_m, max_m);
+        let sides = [[x0, y0], [x1, y0], [x1, y1], [x0, y1], [x0, y0]];
+        for (name, ends) in names.iter().zip(sides.windows(2)) {
+            self.walls.push(Wall::new(*name, ends[0], ends[1]));
+        }
+    }
+
     /// The display name of wall `index`: its own, or a numbered one.
     pub fn wall_name(&self, index: usize) -> String {
         match self.walls.get(index) {

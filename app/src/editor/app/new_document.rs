@@ -1,5 +1,5 @@
 use quakesway_sim::ground_motion::{DEFAULT_SEED, SyntheticPreset};
-use quakesway_sim::scenario::{Door, GroundMotionSpec, Layout, LayoutSource, Scenario, Wall};
+use quakesway_sim::scenario::{Door, GroundMotionSpec, Layout, LayoutSource, Scenario};
 
 use crate::editor::document::Document;
 
@@ -9,14 +9,11 @@ pub fn new_document() -> Document {
     let mut layout = Layout::open_floor([10.0, 8.0]);
     layout.name = "room".to_owned();
     let (x0, y0, x1, y1) = (0.2, 0.2, 9.8, 7.8);
-    for (name, a, b) in [
-        ("south wall", [x0, y0], [x1, y0]),
-        ("east wall", [x1, y0], [x1, y1]),
-        ("north wall", [x1, y1], [x0, y1]),
-        ("west wall", [x0, y1], [x0, y0]),
-    ] {
-        layout.walls.push(Wall::new(name, a, b));
-    }
+    layout.enclose(
+        [x0, y0],
+        [x1, y1],
+        ["south wall", "east wall", "north wall", "west wall"],
+    );
     layout.doors.push(Door {
         name: "door".to_owned(),
         centre_m: [2.0, y0],
