@@ -1,7 +1,6 @@
 use std::path::PathBuf;
 
 use anyhow::Context as _;
-use rayon::prelude::*;
 use serde::Serialize;
 
 use quakesway_sim::scenario::ResolvedScenario;
@@ -54,10 +53,7 @@ pub fn run(args: &CollectArgs) -> anyhow::Result<()> {
         )
     })?;
     let room = ResolvedScenario::resolve(plan.base.clone(), &plan.base_path)?.layout;
-    let found: Vec<Option<CaseResult>> = (0..manifest.cases)
-        .into_par_iter()
-        .map(|id| dir.read_case(id))
-        .collect::<anyhow::Result<_>>()?;
+    let found = dir.read_cases(manifest.cases)?;
     let missing: Vec<u64> = (0..manifest.cases).filter(|id| found[*id as usize].is_none()).collect();
     let results: Vec<CaseResult> = found.into_iter().flatten().collect();
     let failed: Vec<FailedCase> = results

@@ -79,10 +79,7 @@ fn case_key(c: &StudyCase) -> String {
 fn read_all(dir: &Path) -> anyhow::Result<(StudyManifest, Vec<CaseResult>)> {
     let results = ResultDir::new(dir);
     let manifest = results.read_manifest()?;
-    let cases: Vec<Option<CaseResult>> = (0..manifest.cases)
-        .into_par_iter()
-        .map(|id| results.read_case(id))
-        .collect::<anyhow::Result<_>>()?;
+    let cases = results.read_cases(manifest.cases)?;
     Ok((
         manifest,
         cases.into_iter().flatten().filter(|c| c.failure.is_none()).collect(),

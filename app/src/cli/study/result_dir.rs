@@ -1,6 +1,7 @@
 use std::path::{Path, PathBuf};
 
 use anyhow::{Context as _, bail};
+use rayon::prelude::*;
 
 use super::{CaseResult, StudyManifest};
 use crate::output::write_atomically;
@@ -90,6 +91,12 @@ impl ResultDir {
             Err(e) if e.kind() == std::io::ErrorKind::NotFound => Ok(None),
             Err(e) => Err(e).with_context(|| format!("cannot read {}", path.display())),
         }
+    }
+
+    /// Every case's result, in id order, `None` where none was written: read
+    /// on the current rayon pool, a study being tens of thousands of files.
+    pub fn read_cases(&self, cases: u64) -> anyhow::Result<Vec<Option<CaseResult>>> {
+        (0..cases).into_par_iter().map(|id| self.read_case(id)).collect()
     }
 
     /// Writes a case's result atomically.
