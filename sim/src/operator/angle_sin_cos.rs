@@ -19,7 +19,7 @@ use std::f64::consts::FRAC_PI_4;
 /// Plain multiplications and additions, no fused ones: the same bits on
 /// every machine.
 #[inline]
-pub fn angle_sin_cos(x: f64) -> (f64, f64) {
+pub(crate) fn angle_sin_cos(x: f64) -> (f64, f64) {
     // Below 2⁻²⁷, sin x is x and cos x is 1 to the last bit (fdlibm's
     // kernels return them there too, which keeps −0.0's sign).
     const TINY: f64 = 7.450_580_596_923_828e-9;

@@ -11,7 +11,7 @@ mod plane_coefficients;
 mod plane_dynamics;
 mod plane_params;
 
-pub use angle_sin_cos::angle_sin_cos;
+use angle_sin_cos::angle_sin_cos;
 pub use body::{Body, Stature};
 pub use contact_formulation::ContactFormulation;
 pub use kinetic_energy::KineticEnergy;
