@@ -5,7 +5,7 @@
 //!
 //! `cargo run --release -p quakesway-sim --example profile_case -- CASE [fixed|COARSE_SECS] [THREADS]`
 //! with CASE one of `case-b`, `standing-record`, `crowd-N` (N operators,
-//! 3 s) or a scenario file.
+//! 3 s, or `QS_SECS`) or a scenario file.
 
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
@@ -51,7 +51,9 @@ fn main() {
         "standing-record" => (standing_record(), PathBuf::from("bench.ron")),
         crowd_n if crowd_n.starts_with("crowd-") => {
             let n = crowd_n["crowd-".len()..].parse().expect("crowd-N");
-            let steps = (3.0 / Scenario::DEFAULT_DT_SECS).round() as u64;
+            // QS_SECS shortens (or lengthens) the crowd's 3 s, e.g. for callgrind.
+            let secs: f64 = std::env::var("QS_SECS").map_or(3.0, |s| s.parse().expect("QS_SECS, s"));
+            let steps = (secs / Scenario::DEFAULT_DT_SECS).round() as u64;
             (crowd(n, steps), PathBuf::from("bench.ron"))
         }
         file => {

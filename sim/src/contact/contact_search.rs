@@ -1,0 +1,237 @@
+use glam::DVec3;
+use rayon::prelude::*;
+
+use super::contact_record::ContactRecord;
+use super::touch::{Found, Touch};
+use super::{ContactBody, ContactKey, ContactLaw, ContactParams, NeighbourLists, ParticleId, Posture};
+use crate::obstacle::ObstacleSet;
+use crate::operator::ParticleKind;
+
+/// One step's search for contacts (MODEL.md §4): every listed pair of
+/// particles that overlap, every particle in an obstacle and every falling
+/// head or hip on the floor, among the operators in `participants` (all
+/// when `None`).
+///
+/// Each operator's contacts are found from its own entries in the lists:
+/// the pairs it comes first in, its obstacles and its floor. Operators can
+/// so be searched in blocks on any thread; the contacts are put in key
+/// order after, which is the same order however they were found.
+pub(super) struct ContactSearch<'a> {
+    pub(super) lists: &'a NeighbourLists,
+    pub(super) params: &'a ContactParams,
+    pub(super) bodies: &'a [ContactBody],
+    pub(super) participants: Option<&'a [bool]>,
+    pub(super) obstacles: &'a ObstacleSet,
+    /// The last step's contacts, in key order: each contact's force takes
+    /// its history from there.
+    pub(super) previous: &'a [ContactRecord],
+    pub(super) dt_secs: f64,
+}
+
+impl ContactSearch<'_> {
+    /// Operators per block when they are searched in parallel.
+    const BLOCK_OPERATORS: usize = 32;
+
+    /// Every contact, in key order, in `touches`.
+    pub(super) fn all(&self, touches: &mut Vec<Touch>) {
+        touches.clear();
+        for i in 0..self.bodies.len() {
+            self.operator(i, touches);
+        }
+        touches.sort_unstable_by_key(|t| t.key);
+    }
+
+    /// [`Self::all`] on the current rayon pool, each block of operators
+    /// into its own buffer of `blocks`. With `stale_limit_m`, each block
+    /// also checks whether one of its operators' particles has moved more
+    /// than that since the lists were made, and the answer is whether any
+    /// has: then the contacts found may be incomplete.
+    pub(super) fn all_in_parallel(
+        &self,
+        blocks: &mut Vec<Vec<Touch>>,
+        touches: &mut Vec<Touch>,
+        stale_limit_m: Option<f64>,
+    ) -> bool {
+        let n = self.bodies.len();
+        let count = n.div_ceil(Self::BLOCK_OPERATORS);
+        blocks.resize_with(count, Vec::new);
+        let stale = blocks[..count]
+            .par_iter_mut()
+            .enumerate()
+            .map(|(block, out)| {
+                out.clear();
+                let start = block * Self::BLOCK_OPERATORS;
+                let mut stale = false;
+                for i in start..(start + Self::BLOCK_OPERATORS).min(n) {
+                    stale |= stale_limit_m.is_some_and(|l| self.lists.has_moved_beyond(i, &self.bodies[i], l));
+                    self.operator(i, out);
+                }
+                stale
+            })
+            .reduce(|| false, |a, b| a || b);
+        touches.clear();
+        for found in &blocks[..count] {
+            touches.extend_from_slice(found);
+        }
+        touches.sort_unstable_by_key(|t| t.key);
+        stale
+    }
+
+    /// A contact found, with its force from the law and the contact's
+    /// history (MODEL.md §4): each contact's force depends on nothing else,
+    /// so it is worked out here, on whichever thread found the contact.
+    fn resolved(&self, found: Found) -> Touch {
+        let previous = self
+            .previous
+            .binary_search_by_key(&found.key, |r| r.key)
+            .ok()
+            .map(|i| &self.previous[i]);
+        let onset = previous.is_none();
+        let mut spring_m = previous.map_or(DVec3::ZERO, |r| r.spring_m);
+        let force = found.law.force(
+            found.overlap_m,
+            found.normal,
+            found.v_rel_m_s,
+            self.dt_secs,
+            onset,
+            &mut spring_m,
+        );
+        Touch {
+            key: found.key,
+            overlap_m: found.overlap_m,
+            normal: found.normal,
+            point_m: found.point_m,
+            v_rel_m_s: found.v_rel_m_s,
+            onset,
+            force,
+            spring_m,
+        }
+    }
+
+    fn takes_part(&self, op: usize) -> bool {
+        self.participants.is_none_or(|m| m[op])
+    }
+
+    /// Operator `i`'s contacts: with the operators after it, obstacles and the floor.
+    fn operator(&self, i: usize, out: &mut Vec<Touch>) {
+        if !self.takes_part(i) {
+            return;
+        }
+        let (p, bodies, obstacles) = (self.params, self.bodies, self.obstacles);
+        for &(a, b) in self.lists.owned_pairs(i) {
+            if !self.takes_part(b.operator as usize) {
+                continue;
+            }
+            let (body_a, body_b) = (&bodies[a.operator as usize], &bodies[b.operator as usize]);
+            // Two bodies at rest on the floor are two fixed obstacles: neither
+            // can move, and their infinite masses would make the dashpot
+            // 0 · ∞ (MODEL.md §3.4, §4).
+            if body_a.posture == Posture::Down && body_b.posture == Posture::Down {
+                continue;
+            }
+            let (ka, kb) = (a.kind.index(), b.kind.index());
+            let r = body_a.position_m[ka] - body_b.position_m[kb];
+            let reach = body_a.radius_m[ka] + body_b.radius_m[kb];
+            let d2 = r.length_squared();
+            if !(d2 < reach * reach) || d2 == 0.0 {
+                continue;
+            }
+            let distance = d2.sqrt();
+            let normal = r / distance;
+            let mass_a = mass(body_a, ka);
+            let mass_b = mass(body_b, kb);
+            let mass_kg = if mass_a.is_infinite() {
+                mass_b
+            } else if mass_b.is_infinite() {
+                mass_a
+            } else {
+                mass_a * mass_b / (mass_a + mass_b)
+            };
+            let (sa, sb) = (p.stiffness(a.kind), p.stiffness(b.kind));
+            let law = ContactLaw::for_pair(
+                sa.normal_n_per_m,
+                sa.normal_n_per_m * sa.tangential_ratio,
+                sb.normal_n_per_m,
+                sb.normal_n_per_m * sb.tangential_ratio,
+                mass_kg,
+                &p.body_body,
+            );
+            out.push(self.resolved(Found {
+                key: ContactKey::Pair(a, b),
+                overlap_m: reach - distance,
+                normal,
+                // The middle of the overlap, written so that it is the same
+                // point, bit for bit, with the two bodies the other way round
+                // (a swap negates `normal` and the radius difference exactly).
+                point_m: 0.5 * (body_a.position_m[ka] + body_b.position_m[kb])
+                    + normal * (0.5 * (body_b.radius_m[kb] - body_a.radius_m[ka])),
+                v_rel_m_s: body_b.velocity_m_s[kb] - body_a.velocity_m_s[ka],
+                law,
+            }));
+        }
+        let body = &bodies[i];
+        for &(a, obstacle) in self.lists.obstacles_of(i) {
+            let k = a.kind.index();
+            let Some(c) = obstacles.sphere_contact(obstacle as usize, body.position_m[k], body.radius_m[k]) else {
+                continue;
+            };
+            // A falling body lands on furniture through soft tissue, as on
+            // the floor (MODEL.md §4).
+            let s = match body.posture {
+                Posture::Falling => p.body_floor.stiffness(a.kind, p.stiffness(a.kind)),
+                Posture::Upright | Posture::Down => p.stiffness(a.kind),
+            };
+            let law = ContactLaw::new(
+                s.normal_n_per_m,
+                s.normal_n_per_m * s.tangential_ratio,
+                body.apparent_mass_kg[k],
+                &p.body_obstacle,
+            );
+            out.push(self.resolved(Found {
+                key: ContactKey::Obstacle(a, obstacle),
+                overlap_m: c.overlap_m,
+                normal: c.normal,
+                point_m: c.point_m,
+                v_rel_m_s: -body.velocity_m_s[k],
+                law,
+            }));
+        }
+        if body.posture == Posture::Falling {
+            // The feet stand on the floor by construction (MODEL.md §3.4).
+            for kind in [ParticleKind::Head, ParticleKind::Hip] {
+                let k = kind.index();
+                let centre = body.position_m[k];
+                let overlap_m = body.radius_m[k] - centre.z;
+                if !(overlap_m > 0.0) {
+                    continue;
+                }
+                let s = p.body_floor.stiffness(kind, p.stiffness(kind));
+                let law = ContactLaw::new(
+                    s.normal_n_per_m,
+                    s.normal_n_per_m * s.tangential_ratio,
+                    body.apparent_mass_kg[k],
+                    &p.body_floor.pair(),
+                );
+                out.push(self.resolved(Found {
+                    key: ContactKey::Floor(ParticleId {
+                        operator: i as u32,
+                        kind,
+                    }),
+                    overlap_m,
+                    normal: DVec3::Z,
+                    point_m: DVec3::new(centre.x, centre.y, 0.0),
+                    v_rel_m_s: -body.velocity_m_s[k],
+                    law,
+                }));
+            }
+        }
+    }
+}
+
+fn mass(body: &ContactBody, k: usize) -> f64 {
+    if body.posture == Posture::Down {
+        f64::INFINITY
+    } else {
+        body.apparent_mass_kg[k]
+    }
+}
