@@ -69,6 +69,11 @@ fn random_body(rng: &mut Rng, centre: DVec3, spread: f64) -> ContactBody {
     }
 }
 
+fn two_threads() -> &'static rayon::ThreadPool {
+    static POOL: std::sync::OnceLock<rayon::ThreadPool> = std::sync::OnceLock::new();
+    POOL.get_or_init(|| rayon::ThreadPoolBuilder::new().num_threads(2).build().unwrap())
+}
+
 fn check(bodies: &[ContactBody], skin: f64, what: &str) -> usize {
     let mut grid = NeighbourGrid::default();
     let mut pairs = vec![(
@@ -84,6 +89,13 @@ fn check(bodies: &[ContactBody], skin: f64, what: &str) -> usize {
     grid.candidate_pairs(bodies, skin, &mut pairs);
     let expected = brute_force(bodies, skin);
     assert_eq!(pairs, expected, "{what}: grid and brute force disagree");
+    // In parallel, in blocks of particles, on two threads: the same list.
+    let mut parallel = Vec::new();
+    two_threads().install(|| grid.candidate_pairs_in_parallel(bodies, skin, &mut parallel));
+    assert_eq!(
+        parallel, expected,
+        "{what}: the parallel search and brute force disagree"
+    );
     // Lower id first, no pair within one operator, no duplicates.
     let unique: BTreeSet<_> = pairs.iter().collect();
     assert_eq!(unique.len(), pairs.len(), "{what}: duplicates");

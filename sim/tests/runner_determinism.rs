@@ -11,7 +11,9 @@ use std::sync::Arc;
 
 use common::operator_helpers::{digest, el_centro_files, record, resolve, state_bits, walker};
 use quakesway_sim::runner::{EventKind, NullSink, Simulation, Summary};
-use quakesway_sim::scenario::{Furniture, FurnitureKind, Layout, LayoutSource, ResolvedScenario, Scaling, Scenario};
+use quakesway_sim::scenario::{
+    Furniture, FurnitureKind, Layout, LayoutSource, ResolvedScenario, Scaling, Scenario, bench_workloads,
+};
 
 /// Per-step digests of every operator's state and every contact force, and the
 /// summary as JSON.
@@ -103,6 +105,32 @@ fn a_crowd_under_step_control_gives_identical_results_on_one_and_two_threads() {
         summary.operator_steps
     );
     assert!(summary.operator_steps < fixed_work);
+}
+
+/// The benchmark's crowd among desks and walls: the neighbour lists are made,
+/// the contacts found and the steps chosen in parallel, operator by
+/// operator, obstacles included, and all of it is the same on one thread.
+#[test]
+fn a_crowd_among_desks_under_step_control_gives_identical_results_on_one_and_two_threads() {
+    let mut scenario = bench_workloads::crowd(144, 30_000);
+    scenario.coarse_dt_secs = Some(Scenario::RECOMMENDED_COARSE_DT_SECS);
+    let scenario = Arc::new(resolve(scenario));
+    let (d1, json1, summary) = run(&scenario, Some(1));
+    let (d2, json2, _) = run(&scenario, Some(2));
+    if let Some(step) = first_difference(&d1, &d2) {
+        panic!("1 and 2 threads differ from step {step} on");
+    }
+    assert_eq!(json1, json2, "summaries differ between 1 and 2 threads");
+    let obstacle_contacts = summary
+        .events
+        .iter()
+        .filter(|e| matches!(&e.kind, EventKind::ContactStarted { obstacle: Some(_), .. }))
+        .count();
+    eprintln!("{obstacle_contacts} contacts with furniture started");
+    assert!(
+        obstacle_contacts > 0,
+        "nobody touched a desk: the obstacle path did not run"
+    );
 }
 
 fn crowd_on_one_and_two_threads(coarse_dt_secs: Option<f64>) -> Summary {

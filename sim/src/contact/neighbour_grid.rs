@@ -1,4 +1,5 @@
 use glam::DVec3;
+use rayon::prelude::*;
 
 use super::{ContactBody, ParticleId, Posture};
 use crate::operator::ParticleKind;
@@ -14,17 +15,44 @@ pub struct NeighbourGrid {
     /// The next free slot of each cell while filling: kept, so that making
     /// the lists again allocates nothing once the buffers have grown.
     fill: Vec<u32>,
+    /// The pairs each block of particles found, when they are looked for
+    /// in parallel.
+    found: Vec<Vec<(ParticleId, ParticleId)>>,
 }
 
 impl NeighbourGrid {
     /// The most cells a grid may have per particle: a room much larger than
     /// the crowd in it gets coarser cells rather than a huge, empty grid.
     const MAX_CELLS_PER_PARTICLE: usize = 4;
+    /// Particles per block when the pairs are looked for in parallel.
+    const BLOCK_PARTICLES: usize = 96;
 
     /// Fills `pairs` with every pair of particles of different operators
     /// whose centres are closer than `Ri + Rj + skin_m`, sorted, lower id
     /// first. Pairs of two bodies lying on the floor are left out: neither moves.
     pub fn candidate_pairs(&mut self, bodies: &[ContactBody], skin_m: f64, pairs: &mut Vec<(ParticleId, ParticleId)>) {
+        self.find_pairs(bodies, skin_m, pairs, false);
+    }
+
+    /// [`Self::candidate_pairs`], with the particles' neighbours looked for
+    /// in parallel on the current rayon pool: the same pairs, in the same
+    /// order, on any number of threads.
+    pub fn candidate_pairs_in_parallel(
+        &mut self,
+        bodies: &[ContactBody],
+        skin_m: f64,
+        pairs: &mut Vec<(ParticleId, ParticleId)>,
+    ) {
+        self.find_pairs(bodies, skin_m, pairs, true);
+    }
+
+    fn find_pairs(
+        &mut self,
+        bodies: &[ContactBody],
+        skin_m: f64,
+        pairs: &mut Vec<(ParticleId, ParticleId)>,
+        parallel: bool,
+    ) {
         pairs.clear();
         let count = bodies.len() * 3;
         if bodies.len() < 2 {
@@ -84,7 +112,11 @@ impl NeighbourGrid {
             *slot += 1;
         }
 
-        for a in 0..count {
+        let (cell_start, cell_items) = (&self.cell_start, &self.cell_items);
+        // Each particle's pairs with the particles of later operators in
+        // the nine cells around it: a pure function of the particle, so the
+        // blocks can be looked through in any order, on any thread.
+        let pairs_of = |a: usize, out: &mut Vec<(ParticleId, ParticleId)>| {
             let (op_a, kind_a) = (a / 3, a % 3);
             let body_a = &bodies[op_a];
             let pa = body_a.position_m[kind_a];
@@ -92,7 +124,7 @@ impl NeighbourGrid {
             for cy in iy.saturating_sub(1)..=(iy + 1).min(ny - 1) {
                 for cx in ix.saturating_sub(1)..=(ix + 1).min(nx - 1) {
                     let c = cy * nx + cx;
-                    let items = &self.cell_items[self.cell_start[c] as usize..self.cell_start[c + 1] as usize];
+                    let items = &cell_items[cell_start[c] as usize..cell_start[c + 1] as usize];
                     for &b in items {
                         let b = b as usize;
                         let op_b = b / 3;
@@ -106,11 +138,28 @@ impl NeighbourGrid {
                         let kind_b = b % 3;
                         let reach = body_a.radius_m[kind_a] + body_b.radius_m[kind_b] + skin_m;
                         if pa.distance_squared(body_b.position_m[kind_b]) < reach * reach {
-                            pairs.push((particle(op_a, kind_a), particle(op_b, kind_b)));
+                            out.push((particle(op_a, kind_a), particle(op_b, kind_b)));
                         }
                     }
                 }
             }
+        };
+        if parallel {
+            let blocks = count.div_ceil(Self::BLOCK_PARTICLES);
+            self.found.resize_with(blocks, Vec::new);
+            self.found[..blocks]
+                .par_iter_mut()
+                .enumerate()
+                .for_each(|(block, out)| {
+                    out.clear();
+                    let start = block * Self::BLOCK_PARTICLES;
+                    (start..(start + Self::BLOCK_PARTICLES).min(count)).for_each(|a| pairs_of(a, out));
+                });
+            for found in &self.found[..blocks] {
+                pairs.extend_from_slice(found);
+            }
+        } else {
+            (0..count).for_each(|a| pairs_of(a, pairs));
         }
         pairs.sort_unstable();
     }

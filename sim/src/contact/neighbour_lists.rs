@@ -5,6 +5,9 @@ use super::{ContactBody, NeighbourGrid, ParticleId, Posture};
 use crate::obstacle::ObstacleSet;
 use crate::operator::ParticleKind;
 
+/// One block's obstacle candidates, and its buffer for the queries.
+type BlockBuffers = (Vec<(ParticleId, u32)>, Vec<usize>);
+
 /// The neighbour lists of a contact set (MODEL.md §4): every pair of
 /// particles, and every particle and obstacle, within the skin of touching
 /// when the lists were made, indexed by operator so that each operator's
@@ -30,7 +33,7 @@ pub(crate) struct NeighbourLists {
     /// looked for in parallel; the one query buffer when they are not; and
     /// the counting sort's next free slots. Kept, so that making the lists
     /// again allocates nothing once they have grown.
-    found: Vec<(Vec<(ParticleId, u32)>, Vec<usize>)>,
+    found: Vec<BlockBuffers>,
     scratch: Vec<usize>,
     fill: Vec<u32>,
 }
@@ -108,7 +111,8 @@ impl NeighbourLists {
     pub(crate) fn rebuild(&mut self, bodies: &[ContactBody], obstacles: &ObstacleSet, parallel: bool) {
         let n = bodies.len();
         if parallel {
-            self.grid.candidate_pairs_in_parallel(bodies, self.skin_m, &mut self.pairs);
+            self.grid
+                .candidate_pairs_in_parallel(bodies, self.skin_m, &mut self.pairs);
         } else {
             self.grid.candidate_pairs(bodies, self.skin_m, &mut self.pairs);
         }
@@ -133,12 +137,23 @@ impl NeighbourLists {
                 }
             } else {
                 for (op, body) in bodies.iter().enumerate() {
-                    obstacles_near(op, body, obstacles, skin_m, &mut self.scratch, &mut self.obstacle_candidates);
+                    obstacles_near(
+                        op,
+                        body,
+                        obstacles,
+                        skin_m,
+                        &mut self.scratch,
+                        &mut self.obstacle_candidates,
+                    );
                 }
             }
         }
         starts(n, self.pairs.iter().map(|(a, _)| a.operator), &mut self.owned_start);
-        starts(n, self.obstacle_candidates.iter().map(|(a, _)| a.operator), &mut self.obstacle_start);
+        starts(
+            n,
+            self.obstacle_candidates.iter().map(|(a, _)| a.operator),
+            &mut self.obstacle_start,
+        );
         // Every pair under both its operators, by a counting sort.
         starts(
             n,

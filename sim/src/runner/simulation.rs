@@ -9,7 +9,7 @@ use super::step_control::StepControl;
 use super::{
     Frame, FrameSink, InjuryObserver, MetricObserver, ObservedStep, OperatorFrame, RunTracker, SimOperator, Summary,
 };
-use crate::contact::{ContactBody, ContactForces, ContactKey, ContactSet};
+use crate::contact::{ContactBody, ContactForces, ContactKey, ContactSet, SearchStep};
 use crate::control::ControlError;
 use crate::obstacle::ObstacleSet;
 use crate::operator::ParticleKind;
@@ -220,16 +220,64 @@ impl Simulation {
                 *body = op.contact_body();
             }
         }
-        // Inside a window only the operators at the contact step can touch.
-        let participants = (!window_start).then(|| self.control.participants());
-        self.contacts.step_among(
-            &self.bodies,
-            participants,
-            &self.obstacles,
-            time_secs,
-            dt,
-            &mut self.forces,
-        );
+        // Under step control, the start of a window is where the steps are chosen.
+        let choosing = !fixed && window_start && !self.is_finished();
+        let window_steps = if choosing && self.at_rest == self.operators.len() {
+            // Every body has come to rest and is frozen (MODEL.md §3.4):
+            // nothing changes any more, so one step reaches the next frame.
+            // Frames are whole windows apart, so that is a window start too.
+            self.steps_per_frame - self.step % self.steps_per_frame
+        } else {
+            self.control.steps_per_coarse()
+        }
+        .min(self.steps_total - self.step);
+        let window_secs = window_steps as f64 * dt;
+        let parallel = self.parallel_with(self.threads(), self.operators.len() - self.at_rest);
+        let walk_trigger_secs = self.scenario.walk_trigger_secs;
+        // Inside a window, a search among few operators costs less than handing it out.
+        let search_parallel =
+            parallel && (window_start || self.parallel_with(self.threads(), self.control.fine_count()));
+        let (contacts, forces, control) = (&mut self.contacts, &mut self.forces, &mut self.control);
+        let (operators, bodies, obstacles) = (&self.operators, &self.bodies, &*self.obstacles);
+        let mut search = || {
+            let step = |participants| SearchStep {
+                bodies,
+                participants,
+                obstacles,
+                time_secs,
+                dt_secs: dt,
+            };
+            if choosing {
+                // The steps are chosen beside the contact search, from lists
+                // that cover every particle's reach through the window.
+                let most = StepControl::most_reach_m(bodies, window_secs);
+                let margin_m = if StepControl::lists_cover(most, ContactSet::SKIN_M) {
+                    most
+                } else {
+                    0.0
+                };
+                contacts.step_with(&step(None), forces, margin_m, parallel, |lists| {
+                    control.choose(
+                        operators,
+                        bodies,
+                        lists,
+                        obstacles,
+                        time_secs,
+                        window_secs,
+                        walk_trigger_secs,
+                        parallel,
+                    )
+                });
+            } else {
+                // Inside a window only the operators at the contact step can touch.
+                let participants = (!window_start).then(|| control.participants());
+                contacts.step_with(&step(participants), forces, 0.0, search_parallel, |_| ());
+            }
+        };
+        match &self.pool {
+            Some(pool) if parallel => pool.install(search),
+            _ => search(),
+        }
         self.tracker
             .contacts(&self.operators, &self.forces, &self.obstacles, time_secs, sink);
         let on_output_rate = self.step.is_multiple_of(self.steps_per_frame);
@@ -243,36 +291,6 @@ impl Simulation {
             return;
         }
 
-        // Under step control, the start of a window is where the steps are chosen.
-        let choosing = !fixed && window_start;
-        let window_steps = if choosing && self.at_rest == self.operators.len() {
-            // Every body has come to rest and is frozen (MODEL.md §3.4):
-            // nothing changes any more, so one step reaches the next frame.
-            // Frames are whole windows apart, so that is a window start too.
-            self.steps_per_frame - self.step % self.steps_per_frame
-        } else {
-            self.control.steps_per_coarse()
-        }
-        .min(self.steps_total - self.step);
-        if choosing {
-            let parallel = self.parallel_with(self.threads(), self.operators.len() - self.at_rest);
-            let mut choose = || {
-                self.control.choose(
-                    &self.operators,
-                    &self.bodies,
-                    &mut self.contacts,
-                    &self.obstacles,
-                    time_secs,
-                    window_steps as f64 * dt,
-                    self.scenario.walk_trigger_secs,
-                    parallel,
-                )
-            };
-            match &self.pool {
-                Some(pool) if parallel => pool.install(choose),
-                _ => choose(),
-            }
-        }
         // A window nobody needs the contact step in is one step for all.
         let jump = choosing && self.control.fine_count() == 0;
         let fine_ctx = StepContext {

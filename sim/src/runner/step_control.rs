@@ -2,7 +2,7 @@ use rayon::prelude::*;
 
 use super::SimOperator;
 use super::operator_step::OperatorStep;
-use crate::contact::{ContactBody, ContactSet};
+use crate::contact::{ContactBody, NeighbourLists, Posture};
 use crate::obstacle::ObstacleSet;
 use crate::operator::{OperatorMode, ParticleKind};
 
@@ -18,9 +18,7 @@ use crate::operator::{OperatorMode, ParticleKind};
 pub(crate) struct StepControl {
     steps_per_coarse: u64,
     fine: Vec<bool>,
-    near: Vec<bool>,
     participants: Vec<bool>,
-    reach_m: Vec<[f64; 3]>,
     plan: Vec<OperatorStep>,
     fine_count: usize,
 }
@@ -56,9 +54,7 @@ impl StepControl {
         Self {
             steps_per_coarse: steps_per_coarse.max(1),
             fine: vec![true; operators],
-            near: vec![false; operators],
             participants: vec![true; operators],
-            reach_m: vec![[0.0; 3]; operators],
             plan: vec![OperatorStep::Fine; operators],
             fine_count: operators,
         }
@@ -96,14 +92,53 @@ impl StepControl {
         self.fine_count
     }
 
+    /// How far particle `k` of `body` may move in a window of `window_secs`
+    /// without contact, m: a body at rest does not move.
+    pub(crate) fn reach_m(body: &ContactBody, k: usize, window_secs: f64) -> f64 {
+        if body.posture == Posture::Down {
+            return 0.0;
+        }
+        Self::reach_at_speed_m(body.velocity_m_s[k].length(), window_secs)
+    }
+
+    fn reach_at_speed_m(speed_m_s: f64, h: f64) -> f64 {
+        Self::SPEED_SAFETY * speed_m_s * h + 0.5 * Self::ACCELERATION_BOUND_M_S2 * h * h + Self::DISTANCE_MARGIN_M
+    }
+
+    /// The largest [`Self::reach_m`] of any particle, m: the same number,
+    /// from the fastest particle, without a square root per particle.
+    pub(crate) fn most_reach_m(bodies: &[ContactBody], window_secs: f64) -> f64 {
+        let mut fastest: Option<f64> = None;
+        for body in bodies.iter().filter(|b| b.posture != Posture::Down) {
+            for v in &body.velocity_m_s {
+                let s = v.length_squared();
+                fastest = Some(fastest.map_or(s, |f| f.max(s)));
+            }
+        }
+        fastest.map_or(0.0, |s| Self::reach_at_speed_m(s.sqrt(), window_secs))
+    }
+
+    /// Whether reaches up to `most_reach_m` are within what the neighbour
+    /// lists can answer: an unlisted pair is at least `skin − 2·moved` apart
+    /// beyond touching and must be two reaches apart, so the lists must be
+    /// made again once a particle has moved `skin/2 − reach`; past 0.4 skin
+    /// that would be every time, and every operator counts as near instead.
+    pub(crate) fn lists_cover(most_reach_m: f64, skin_m: f64) -> bool {
+        most_reach_m < 0.4 * skin_m
+    }
+
     /// Chooses, at the start of a window of `window_secs`, which operators
     /// take the contact step through it, from the state at `time_secs`;
-    /// `parallel` on the current rayon pool.
+    /// `parallel` on the current rayon pool. `lists` must have been made
+    /// since no particle moved more than `skin/2 −` [`Self::most_reach_m`].
+    ///
+    /// Each operator's choice reads the state and the lists only, so it is
+    /// the same on any thread.
     pub(crate) fn choose(
         &mut self,
         operators: &[SimOperator],
         bodies: &[ContactBody],
-        contacts: &mut ContactSet,
+        lists: &NeighbourLists,
         obstacles: &ObstacleSet,
         time_secs: f64,
         window_secs: f64,
@@ -111,57 +146,62 @@ impl StepControl {
         parallel: bool,
     ) {
         let h = window_secs;
-        let own = |(op, (fine, reach)): (&SimOperator, (&mut bool, &mut [f64; 3]))| {
-            *fine = match op.state.mode {
+        let everyone_near = !Self::lists_cover(Self::most_reach_m(bodies, h), lists.skin_m());
+        // Whether the operator takes the contact step, whether its contacts
+        // are looked for inside the window, and how it advances.
+        let one = |i: usize, op: &SimOperator| -> (bool, bool, OperatorStep) {
+            let body = &bodies[i];
+            let down = op.state.mode == OperatorMode::Down;
+            let own = match op.state.mode {
                 OperatorMode::Falling => true,
                 OperatorMode::Down => false,
                 OperatorMode::Standing | OperatorMode::Walking => op.near_event(time_secs, h, walk_trigger_secs),
             };
-            *reach = match op.state.mode {
-                OperatorMode::Down => [0.0; 3],
-                _ => op.geometry.velocity_m_s.map(|v| {
-                    Self::SPEED_SAFETY * v.length() * h
-                        + 0.5 * Self::ACCELERATION_BOUND_M_S2 * h * h
-                        + Self::DISTANCE_MARGIN_M
-                }),
-            };
-        };
-        // Each operator's own part of the choice reads only its own state, so
-        // it is the same on any thread; in a crowd it is a serial pass over
-        // every operator at every window start otherwise.
-        if parallel {
-            operators
-                .par_iter()
-                .zip(self.fine.par_iter_mut().zip(self.reach_m.par_iter_mut()))
-                .for_each(own);
-        } else {
-            operators
-                .iter()
-                .zip(self.fine.iter_mut().zip(self.reach_m.iter_mut()))
-                .for_each(own);
-        }
-        self.near.iter_mut().for_each(|n| *n = false);
-        contacts.mark_near(bodies, obstacles, &self.reach_m, &mut self.near);
-        self.fine_count = 0;
-        for (i, op) in operators.iter().enumerate() {
-            let down = op.state.mode == OperatorMode::Down;
+            let reach = [0, 1, 2].map(|k| Self::reach_m(body, k, h));
+            // A body at rest takes no step, however near the others are.
+            let near = !down
+                && (everyone_near
+                    || lists.is_near(i, bodies, obstacles, &reach, |j, k| Self::reach_m(&bodies[j], k, h)));
             // An operator at the contact step for an event of its own, that
             // nothing can touch through the window, takes all its contact
             // steps at once: no other body, obstacle or the floor is within
             // its reach, so each one's contact forces would be zero.
-            let alone = self.fine[i] && !self.near[i] && clear_of_the_floor(&bodies[i], &self.reach_m[i]);
+            let alone = own && !near && clear_of_the_floor(body, &reach);
             // A body at rest does not move: it only needs its contacts found.
-            self.fine[i] = (self.fine[i] || self.near[i]) && !down && !alone;
-            self.participants[i] = self.fine[i] || down;
-            self.plan[i] = if self.fine[i] {
+            let fine = (own || near) && !down && !alone;
+            let plan = if fine {
                 OperatorStep::Fine
             } else if alone {
                 OperatorStep::Alone
             } else {
                 OperatorStep::Coarse
             };
-            self.fine_count += usize::from(self.fine[i]);
+            (fine, fine || down, plan)
+        };
+        if parallel {
+            let outputs = self
+                .fine
+                .par_iter_mut()
+                .zip(self.participants.par_iter_mut())
+                .zip(self.plan.par_iter_mut());
+            operators
+                .par_iter()
+                .zip(outputs)
+                .enumerate()
+                .for_each(|(i, (op, ((fine, participant), plan)))| (*fine, *participant, *plan) = one(i, op));
+        } else {
+            let outputs = self
+                .fine
+                .iter_mut()
+                .zip(self.participants.iter_mut())
+                .zip(self.plan.iter_mut());
+            operators
+                .iter()
+                .zip(outputs)
+                .enumerate()
+                .for_each(|(i, (op, ((fine, participant), plan)))| (*fine, *participant, *plan) = one(i, op));
         }
+        self.fine_count = self.fine.iter().filter(|f| **f).count();
     }
 
     /// How many operators take every contact step of this window at once.
