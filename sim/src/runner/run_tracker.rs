@@ -1,6 +1,5 @@
 use glam::DVec2;
 
-use super::operator_step::OperatorStep;
 use super::sim_operator::StepEvents;
 use super::{
     Event, EventKind, FrameSink, GroundMotionSummary, ObstacleHit, OperatorSummary, SimOperator, Summary, WorstContact,
@@ -233,25 +232,6 @@ impl RunTracker {
                     direction_deg,
                 },
             );
-        }
-    }
-
-    /// Per-step maxima that need the new state, of the operators that
-    /// moved in this step (`plan`): the others' are as they were.
-    pub(crate) fn after_step(&mut self, operators: &[SimOperator], plan: &[OperatorStep], _time_secs: f64) {
-        for (((op, summary), start), step) in operators
-            .iter()
-            .zip(&mut self.operators)
-            .zip(&self.head_start_m)
-            .zip(plan)
-        {
-            if *step == OperatorStep::Skip {
-                continue;
-            }
-            let d = op.geometry.position(ParticleKind::Head).truncate().distance(*start);
-            if d > summary.peak_head_displacement_m {
-                summary.peak_head_displacement_m = d;
-            }
         }
     }
 

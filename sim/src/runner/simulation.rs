@@ -16,8 +16,10 @@ use crate::operator::ParticleKind;
 use crate::scenario::ResolvedScenario;
 
 /// What one operator did in one call of [`Simulation::step`]: its events,
-/// each with the contact step of the window it came in, and for an operator
-/// alone in its window (docs/step-control.md), how far its head went.
+/// each with the contact step of the window it came in, and how far from
+/// its start its head went (for an operator alone in its window,
+/// docs/step-control.md, the farthest of all its steps). Each operator
+/// works these out on its own thread as it is advanced.
 #[derive(Clone, Copy, Debug, Default)]
 struct Advanced {
     events: [(u64, StepEvents); Self::MOST_EVENTS],
@@ -353,7 +355,7 @@ impl Simulation {
         let after_coarse = (start + window_steps) as f64 * dt;
         let plan = self.control.plan();
         for (i, advanced) in self.advanced.iter().enumerate() {
-            if plan[i] == OperatorStep::Alone {
+            if plan[i] != OperatorStep::Skip {
                 self.tracker.note_head_displacement(i, advanced.head_peak_m);
             }
             for &(k, events) in advanced.events() {
@@ -368,7 +370,6 @@ impl Simulation {
                 self.tracker.operator_events(i, &events, from, to, sink);
             }
         }
-        self.tracker.after_step(&self.operators, plan, after);
         if choosing {
             self.control.plan_inside_window();
         }
@@ -419,6 +420,8 @@ impl Simulation {
             };
             advanced.push(0, op.advance(ctx, &forces.applied_n[i], touches[i]));
             *body = op.contact_body();
+            let head = op.geometry.position(ParticleKind::Head).truncate();
+            advanced.head_peak_m = head.distance(head_start_m[i]);
         };
         if self.parallel_with(self.threads(), advancing) {
             let operators = &mut self.operators;
