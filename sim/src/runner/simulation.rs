@@ -60,6 +60,16 @@ impl Advanced {
     }
 }
 
+/// One operator as [`Simulation::advance_operators`] hands it out: its
+/// index, state, what it did, and its contact body with its fastest speed.
+type AdvanceItem<'a> = (
+    usize,
+    (
+        (&'a mut SimOperator, &'a mut Advanced),
+        (&'a mut ContactBody, &'a mut Option<f64>),
+    ),
+);
+
 /// A running scenario: every operator, the contacts between them and the
 /// floor's motion, advanced by semi-implicit Euler (MODEL.md §6).
 ///
@@ -76,6 +86,8 @@ pub struct Simulation {
     scenario: Arc<ResolvedScenario>,
     operators: Vec<SimOperator>,
     bodies: Vec<ContactBody>,
+    /// Each body's [`StepControl::fastest_m2_s2`], kept with `bodies`.
+    fastest_m2_s2: Vec<Option<f64>>,
     contacts: ContactSet,
     obstacles: Arc<ObstacleSet>,
     forces: ContactForces,
@@ -131,7 +143,8 @@ impl Simulation {
         } else {
             1
         };
-        let bodies = operators.iter().map(SimOperator::contact_body).collect();
+        let bodies: Vec<ContactBody> = operators.iter().map(SimOperator::contact_body).collect();
+        let fastest_m2_s2 = bodies.iter().map(StepControl::fastest_m2_s2).collect();
         let tracker = RunTracker::new(&scenario, &operators);
         let injury = InjuryObserver::new(scenario.scenario.injury.clone(), &operators, &scenario.obstacles);
         Ok(Self {
@@ -149,6 +162,7 @@ impl Simulation {
             scenario,
             operators,
             bodies,
+            fastest_m2_s2,
             forces: ContactForces::default(),
             step: 0,
             steps_total,
@@ -218,8 +232,9 @@ impl Simulation {
         let fixed = self.control.is_fixed();
         let window_start = self.control.is_window_start(self.step);
         if std::mem::take(&mut self.bodies_stale) {
-            for (body, op) in self.bodies.iter_mut().zip(&self.operators) {
+            for ((body, fastest), op) in self.bodies.iter_mut().zip(&mut self.fastest_m2_s2).zip(&self.operators) {
                 *body = op.contact_body();
+                *fastest = StepControl::fastest_m2_s2(body);
             }
         }
         // Under step control, the start of a window is where the steps are chosen.
@@ -241,6 +256,7 @@ impl Simulation {
             parallel && (window_start || self.parallel_with(self.threads(), self.control.fine_count()));
         let (contacts, forces, control) = (&mut self.contacts, &mut self.forces, &mut self.control);
         let (operators, bodies, obstacles) = (&self.operators, &self.bodies, &*self.obstacles);
+        let fastest_m2_s2 = &self.fastest_m2_s2;
         let mut search = || {
             let step = |participants| SearchStep {
                 bodies,
@@ -252,7 +268,7 @@ impl Simulation {
             if choosing {
                 // The steps are chosen beside the contact search, from lists
                 // that cover every particle's reach through the window.
-                let most = StepControl::most_reach_m(bodies, window_secs);
+                let most = StepControl::most_reach_m(fastest_m2_s2, window_secs);
                 let margin_m = if StepControl::lists_cover(most, ContactSet::SKIN_M) {
                     most
                 } else {
@@ -266,6 +282,7 @@ impl Simulation {
                         obstacles,
                         time_secs,
                         window_secs,
+                        most,
                         walk_trigger_secs,
                         parallel,
                     )
@@ -392,7 +409,7 @@ impl Simulation {
         let head_start_m = self.tracker.head_start_m();
         let dt = fine_ctx.dt_secs;
         // Each operator refreshes its own contact body, on its own thread.
-        let advance = |(i, ((op, advanced), body)): (usize, ((&mut SimOperator, &mut Advanced), &mut ContactBody))| {
+        let advance = |(i, ((op, advanced), (body, fastest))): AdvanceItem<'_>| {
             advanced.clear();
             let ctx = match plan[i] {
                 OperatorStep::Skip => return,
@@ -415,11 +432,13 @@ impl Simulation {
                         advanced.head_peak_m = advanced.head_peak_m.max(head.distance(head_start_m[i]));
                     }
                     *body = op.contact_body();
+                    *fastest = StepControl::fastest_m2_s2(body);
                     return;
                 }
             };
             advanced.push(0, op.advance(ctx, &forces.applied_n[i], touches[i]));
             *body = op.contact_body();
+            *fastest = StepControl::fastest_m2_s2(body);
             let head = op.geometry.position(ParticleKind::Head).truncate();
             advanced.head_peak_m = head.distance(head_start_m[i]);
         };
@@ -427,11 +446,12 @@ impl Simulation {
             let operators = &mut self.operators;
             let advanced = &mut self.advanced;
             let bodies = &mut self.bodies;
+            let fastest = &mut self.fastest_m2_s2;
             let mut parallel = || {
                 operators
                     .par_iter_mut()
                     .zip(advanced.par_iter_mut())
-                    .zip(bodies.par_iter_mut())
+                    .zip(bodies.par_iter_mut().zip(fastest.par_iter_mut()))
                     .enumerate()
                     .for_each(advance)
             };
@@ -443,7 +463,7 @@ impl Simulation {
             self.operators
                 .iter_mut()
                 .zip(self.advanced.iter_mut())
-                .zip(self.bodies.iter_mut())
+                .zip(self.bodies.iter_mut().zip(self.fastest_m2_s2.iter_mut()))
                 .enumerate()
                 .for_each(advance);
         }

@@ -105,17 +105,27 @@ impl StepControl {
         Self::SPEED_SAFETY * speed_m_s * h + 0.5 * Self::ACCELERATION_BOUND_M_S2 * h * h + Self::DISTANCE_MARGIN_M
     }
 
-    /// The largest [`Self::reach_m`] of any particle, m: the same number,
-    /// from the fastest particle, without a square root per particle.
-    pub(crate) fn most_reach_m(bodies: &[ContactBody], window_secs: f64) -> f64 {
-        let mut fastest: Option<f64> = None;
-        for body in bodies.iter().filter(|b| b.posture != Posture::Down) {
-            for v in &body.velocity_m_s {
-                let s = v.length_squared();
-                fastest = Some(fastest.map_or(s, |f| f.max(s)));
-            }
+    /// The square of the speed of `body`'s fastest particle, m²/s², if it
+    /// moves at all: what [`Self::most_reach_m`] takes, worked out by each
+    /// operator as it is advanced.
+    pub(crate) fn fastest_m2_s2(body: &ContactBody) -> Option<f64> {
+        if body.posture == Posture::Down {
+            return None;
         }
-        fastest.map_or(0.0, |s| Self::reach_at_speed_m(s.sqrt(), window_secs))
+        body.velocity_m_s.iter().map(|v| v.length_squared()).reduce(f64::max)
+    }
+
+    /// The largest [`Self::reach_m`] of any particle, m, from each body's
+    /// [`Self::fastest_m2_s2`]: the same number as from every particle,
+    /// without a square root per particle (`f64::max` leaves NaN aside, in
+    /// any order).
+    pub(crate) fn most_reach_m(fastest_m2_s2: &[Option<f64>], window_secs: f64) -> f64 {
+        fastest_m2_s2
+            .iter()
+            .flatten()
+            .copied()
+            .reduce(f64::max)
+            .map_or(0.0, |s| Self::reach_at_speed_m(s.sqrt(), window_secs))
     }
 
     /// Whether reaches up to `most_reach_m` are within what the neighbour
@@ -129,8 +139,9 @@ impl StepControl {
 
     /// Chooses, at the start of a window of `window_secs`, which operators
     /// take the contact step through it, from the state at `time_secs`;
-    /// `parallel` on the current rayon pool. `lists` must have been made
-    /// since no particle moved more than `skin/2 −` [`Self::most_reach_m`].
+    /// `parallel` on the current rayon pool. `most_reach_m` is
+    /// [`Self::most_reach_m`], and `lists` must have been made since no
+    /// particle moved more than `skin/2 − most_reach_m`.
     ///
     /// Each operator's choice reads the state and the lists only, so it is
     /// the same on any thread.
@@ -142,11 +153,12 @@ impl StepControl {
         obstacles: &ObstacleSet,
         time_secs: f64,
         window_secs: f64,
+        most_reach_m: f64,
         walk_trigger_secs: Option<f64>,
         parallel: bool,
     ) {
         let h = window_secs;
-        let everyone_near = !Self::lists_cover(Self::most_reach_m(bodies, h), lists.skin_m());
+        let everyone_near = !Self::lists_cover(most_reach_m, lists.skin_m());
         // Whether the operator takes the contact step, whether its contacts
         // are looked for inside the window, and how it advances.
         let one = |i: usize, op: &SimOperator| -> (bool, bool, OperatorStep) {
