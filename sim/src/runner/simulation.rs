@@ -86,7 +86,8 @@ pub struct Simulation {
     scenario: Arc<ResolvedScenario>,
     operators: Vec<SimOperator>,
     bodies: Vec<ContactBody>,
-    /// Each body's [`StepControl::fastest_m2_s2`], kept with `bodies`.
+    /// Each body's [`StepControl::fastest_m2_s2`], as of the next window
+    /// start (step control only).
     fastest_m2_s2: Vec<Option<f64>>,
     contacts: ContactSet,
     obstacles: Arc<ObstacleSet>,
@@ -408,6 +409,10 @@ impl Simulation {
         let ground = &self.scenario.ground_motion;
         let head_start_m = self.tracker.head_start_m();
         let dt = fine_ctx.dt_secs;
+        // The fastest speeds are read at window starts only: a body that
+        // takes the contact step leaves its own before the next one, a body
+        // that takes the window at once as it does.
+        let fine_keeps_fastest = !self.control.is_fixed() && self.control.is_window_start(start + 1);
         // Each operator refreshes its own contact body, on its own thread.
         let advance = |(i, ((op, advanced), (body, fastest))): AdvanceItem<'_>| {
             advanced.clear();
@@ -438,7 +443,9 @@ impl Simulation {
             };
             advanced.push(0, op.advance(ctx, &forces.applied_n[i], touches[i]));
             *body = op.contact_body();
-            *fastest = StepControl::fastest_m2_s2(body);
+            if plan[i] == OperatorStep::Coarse || fine_keeps_fastest {
+                *fastest = StepControl::fastest_m2_s2(body);
+            }
             let head = op.geometry.position(ParticleKind::Head).truncate();
             advanced.head_peak_m = head.distance(head_start_m[i]);
         };
