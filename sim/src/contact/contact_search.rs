@@ -33,10 +33,25 @@ impl ContactSearch<'_> {
     const BLOCK_OPERATORS: usize = 32;
 
     /// Every contact, in key order, in `touches`.
+    ///
+    /// On one thread the lists are walked straight through, which for a
+    /// few operators costs less than walking each operator's entries.
     pub(super) fn all(&self, touches: &mut Vec<Touch>) {
         touches.clear();
+        for &(a, b) in self.lists.pairs() {
+            if self.takes_part(a.operator as usize) && self.takes_part(b.operator as usize) {
+                self.pair(a, b, touches);
+            }
+        }
+        for &(a, obstacle) in self.lists.obstacle_candidates() {
+            if self.takes_part(a.operator as usize) {
+                self.obstacle(a, obstacle, touches);
+            }
+        }
         for i in 0..self.bodies.len() {
-            self.operator(i, touches);
+            if self.takes_part(i) {
+                self.floor(i, touches);
+            }
         }
         touches.sort_unstable_by_key(|t| t.key);
     }
@@ -117,85 +132,103 @@ impl ContactSearch<'_> {
         if !self.takes_part(i) {
             return;
         }
-        let (p, bodies, obstacles) = (self.params, self.bodies, self.obstacles);
         for &(a, b) in self.lists.owned_pairs(i) {
-            if !self.takes_part(b.operator as usize) {
-                continue;
+            if self.takes_part(b.operator as usize) {
+                self.pair(a, b, out);
             }
-            let (body_a, body_b) = (&bodies[a.operator as usize], &bodies[b.operator as usize]);
-            // Two bodies at rest on the floor are two fixed obstacles: neither
-            // can move, and their infinite masses would make the dashpot
-            // 0 · ∞ (MODEL.md §3.4, §4).
-            if body_a.posture == Posture::Down && body_b.posture == Posture::Down {
-                continue;
-            }
-            let (ka, kb) = (a.kind.index(), b.kind.index());
-            let r = body_a.position_m[ka] - body_b.position_m[kb];
-            let reach = body_a.radius_m[ka] + body_b.radius_m[kb];
-            let d2 = r.length_squared();
-            if !(d2 < reach * reach) || d2 == 0.0 {
-                continue;
-            }
-            let distance = d2.sqrt();
-            let normal = r / distance;
-            let mass_a = mass(body_a, ka);
-            let mass_b = mass(body_b, kb);
-            let mass_kg = if mass_a.is_infinite() {
-                mass_b
-            } else if mass_b.is_infinite() {
-                mass_a
-            } else {
-                mass_a * mass_b / (mass_a + mass_b)
-            };
-            let (sa, sb) = (p.stiffness(a.kind), p.stiffness(b.kind));
-            let law = ContactLaw::for_pair(
-                sa.normal_n_per_m,
-                sa.normal_n_per_m * sa.tangential_ratio,
-                sb.normal_n_per_m,
-                sb.normal_n_per_m * sb.tangential_ratio,
-                mass_kg,
-                &p.body_body,
-            );
-            out.push(self.resolved(Found {
-                key: ContactKey::Pair(a, b),
-                overlap_m: reach - distance,
-                normal,
-                // The middle of the overlap, written so that it is the same
-                // point, bit for bit, with the two bodies the other way round
-                // (a swap negates `normal` and the radius difference exactly).
-                point_m: 0.5 * (body_a.position_m[ka] + body_b.position_m[kb])
-                    + normal * (0.5 * (body_b.radius_m[kb] - body_a.radius_m[ka])),
-                v_rel_m_s: body_b.velocity_m_s[kb] - body_a.velocity_m_s[ka],
-                law,
-            }));
         }
-        let body = &bodies[i];
         for &(a, obstacle) in self.lists.obstacles_of(i) {
-            let k = a.kind.index();
-            let Some(c) = obstacles.sphere_contact(obstacle as usize, body.position_m[k], body.radius_m[k]) else {
-                continue;
-            };
-            // A falling body lands on furniture through soft tissue, as on
-            // the floor (MODEL.md §4).
-            let s = match body.posture {
-                Posture::Falling => p.body_floor.stiffness(a.kind, p.stiffness(a.kind)),
-                Posture::Upright | Posture::Down => p.stiffness(a.kind),
-            };
-            let law = ContactLaw::new(
-                s.normal_n_per_m,
-                s.normal_n_per_m * s.tangential_ratio,
-                body.apparent_mass_kg[k],
-                &p.body_obstacle,
-            );
-            out.push(self.resolved(Found {
-                key: ContactKey::Obstacle(a, obstacle),
-                overlap_m: c.overlap_m,
-                normal: c.normal,
-                point_m: c.point_m,
-                v_rel_m_s: -body.velocity_m_s[k],
-                law,
-            }));
+            self.obstacle(a, obstacle, out);
         }
+        self.floor(i, out);
+    }
+
+    /// The contact of particles `a` and `b` of two operators, if they overlap.
+    fn pair(&self, a: ParticleId, b: ParticleId, out: &mut Vec<Touch>) {
+        let (p, bodies) = (self.params, self.bodies);
+        let (body_a, body_b) = (&bodies[a.operator as usize], &bodies[b.operator as usize]);
+        // Two bodies at rest on the floor are two fixed obstacles: neither
+        // can move, and their infinite masses would make the dashpot
+        // 0 · ∞ (MODEL.md §3.4, §4).
+        if body_a.posture == Posture::Down && body_b.posture == Posture::Down {
+            return;
+        }
+        let (ka, kb) = (a.kind.index(), b.kind.index());
+        let r = body_a.position_m[ka] - body_b.position_m[kb];
+        let reach = body_a.radius_m[ka] + body_b.radius_m[kb];
+        let d2 = r.length_squared();
+        if !(d2 < reach * reach) || d2 == 0.0 {
+            return;
+        }
+        let distance = d2.sqrt();
+        let normal = r / distance;
+        let mass_a = mass(body_a, ka);
+        let mass_b = mass(body_b, kb);
+        let mass_kg = if mass_a.is_infinite() {
+            mass_b
+        } else if mass_b.is_infinite() {
+            mass_a
+        } else {
+            mass_a * mass_b / (mass_a + mass_b)
+        };
+        let (sa, sb) = (p.stiffness(a.kind), p.stiffness(b.kind));
+        let law = ContactLaw::for_pair(
+            sa.normal_n_per_m,
+            sa.normal_n_per_m * sa.tangential_ratio,
+            sb.normal_n_per_m,
+            sb.normal_n_per_m * sb.tangential_ratio,
+            mass_kg,
+            &p.body_body,
+        );
+        out.push(self.resolved(Found {
+            key: ContactKey::Pair(a, b),
+            overlap_m: reach - distance,
+            normal,
+            // The middle of the overlap, written so that it is the same
+            // point, bit for bit, with the two bodies the other way round
+            // (a swap negates `normal` and the radius difference exactly).
+            point_m: 0.5 * (body_a.position_m[ka] + body_b.position_m[kb])
+                + normal * (0.5 * (body_b.radius_m[kb] - body_a.radius_m[ka])),
+            v_rel_m_s: body_b.velocity_m_s[kb] - body_a.velocity_m_s[ka],
+            law,
+        }));
+    }
+
+    /// The contact of particle `a` with obstacle `obstacle`, if they overlap.
+    fn obstacle(&self, a: ParticleId, obstacle: u32, out: &mut Vec<Touch>) {
+        let (p, body) = (self.params, &self.bodies[a.operator as usize]);
+        let k = a.kind.index();
+        let Some(c) = self
+            .obstacles
+            .sphere_contact(obstacle as usize, body.position_m[k], body.radius_m[k])
+        else {
+            return;
+        };
+        // A falling body lands on furniture through soft tissue, as on
+        // the floor (MODEL.md §4).
+        let s = match body.posture {
+            Posture::Falling => p.body_floor.stiffness(a.kind, p.stiffness(a.kind)),
+            Posture::Upright | Posture::Down => p.stiffness(a.kind),
+        };
+        let law = ContactLaw::new(
+            s.normal_n_per_m,
+            s.normal_n_per_m * s.tangential_ratio,
+            body.apparent_mass_kg[k],
+            &p.body_obstacle,
+        );
+        out.push(self.resolved(Found {
+            key: ContactKey::Obstacle(a, obstacle),
+            overlap_m: c.overlap_m,
+            normal: c.normal,
+            point_m: c.point_m,
+            v_rel_m_s: -body.velocity_m_s[k],
+            law,
+        }));
+    }
+
+    /// Operator `i`'s head and hip on the floor, if it is falling and they touch it.
+    fn floor(&self, i: usize, out: &mut Vec<Touch>) {
+        let (p, body) = (self.params, &self.bodies[i]);
         if body.posture == Posture::Falling {
             // The feet stand on the floor by construction (MODEL.md §3.4).
             for kind in [ParticleKind::Head, ParticleKind::Hip] {

@@ -65,6 +65,16 @@ impl NeighbourLists {
         self.skin_m
     }
 
+    /// Every listed pair, sorted.
+    pub(crate) fn pairs(&self) -> &[(ParticleId, ParticleId)] {
+        &self.pairs
+    }
+
+    /// Every listed particle and obstacle, in operator order.
+    pub(crate) fn obstacle_candidates(&self) -> &[(ParticleId, u32)] {
+        &self.obstacle_candidates
+    }
+
     /// The listed pairs whose first particle is operator `i`'s.
     pub(crate) fn owned_pairs(&self, i: usize) -> &[(ParticleId, ParticleId)] {
         &self.pairs[self.owned_start[i] as usize..self.owned_start[i + 1] as usize]
@@ -100,11 +110,16 @@ impl NeighbourLists {
     }
 
     fn moved_beyond(&self, bodies: &[ContactBody], limit_m: f64) -> bool {
-        !self.are_of(bodies)
-            || bodies
+        if !self.are_of(bodies) {
+            return true;
+        }
+        let limit = limit_m * limit_m;
+        bodies.iter().zip(&self.listed_at_m).any(|(body, listed)| {
+            body.position_m
                 .iter()
-                .enumerate()
-                .any(|(i, body)| self.has_moved_beyond(i, body, limit_m))
+                .zip(listed)
+                .any(|(p, q)| p.distance_squared(*q) > limit)
+        })
     }
 
     /// Makes the lists again for the bodies as they are.
