@@ -1,8 +1,7 @@
 use glam::DVec3;
 use rayon::prelude::*;
 
-use super::contact_record::ContactRecord;
-use super::touch::{Found, Touch};
+use super::touch::Touch;
 use super::{ContactBody, ContactKey, ContactLaw, ContactParams, NeighbourLists, ParticleId, Posture};
 use crate::obstacle::ObstacleSet;
 use crate::operator::ParticleKind;
@@ -22,10 +21,6 @@ pub(super) struct ContactSearch<'a> {
     pub(super) bodies: &'a [ContactBody],
     pub(super) participants: Option<&'a [bool]>,
     pub(super) obstacles: &'a ObstacleSet,
-    /// The last step's contacts, in key order: each contact's force takes
-    /// its history from there.
-    pub(super) previous: &'a [ContactRecord],
-    pub(super) dt_secs: f64,
 }
 
 impl ContactSearch<'_> {
@@ -92,37 +87,6 @@ impl ContactSearch<'_> {
         stale
     }
 
-    /// A contact found, with its force from the law and the contact's
-    /// history (MODEL.md §4): each contact's force depends on nothing else,
-    /// so it is worked out here, on whichever thread found the contact.
-    fn resolved(&self, found: Found) -> Touch {
-        let previous = self
-            .previous
-            .binary_search_by_key(&found.key, |r| r.key)
-            .ok()
-            .map(|i| &self.previous[i]);
-        let onset = previous.is_none();
-        let mut spring_m = previous.map_or(DVec3::ZERO, |r| r.spring_m);
-        let force = found.law.force(
-            found.overlap_m,
-            found.normal,
-            found.v_rel_m_s,
-            self.dt_secs,
-            onset,
-            &mut spring_m,
-        );
-        Touch {
-            key: found.key,
-            overlap_m: found.overlap_m,
-            normal: found.normal,
-            point_m: found.point_m,
-            v_rel_m_s: found.v_rel_m_s,
-            onset,
-            force,
-            spring_m,
-        }
-    }
-
     fn takes_part(&self, op: usize) -> bool {
         self.participants.is_none_or(|m| m[op])
     }
@@ -180,7 +144,7 @@ impl ContactSearch<'_> {
             mass_kg,
             &p.body_body,
         );
-        out.push(self.resolved(Found {
+        out.push(Touch {
             key: ContactKey::Pair(a, b),
             overlap_m: reach - distance,
             normal,
@@ -191,7 +155,7 @@ impl ContactSearch<'_> {
                 + normal * (0.5 * (body_b.radius_m[kb] - body_a.radius_m[ka])),
             v_rel_m_s: body_b.velocity_m_s[kb] - body_a.velocity_m_s[ka],
             law,
-        }));
+        });
     }
 
     /// The contact of particle `a` with obstacle `obstacle`, if they overlap.
@@ -216,14 +180,14 @@ impl ContactSearch<'_> {
             body.apparent_mass_kg[k],
             &p.body_obstacle,
         );
-        out.push(self.resolved(Found {
+        out.push(Touch {
             key: ContactKey::Obstacle(a, obstacle),
             overlap_m: c.overlap_m,
             normal: c.normal,
             point_m: c.point_m,
             v_rel_m_s: -body.velocity_m_s[k],
             law,
-        }));
+        });
     }
 
     /// Operator `i`'s head and hip on the floor, if it is falling and they touch it.
@@ -245,7 +209,7 @@ impl ContactSearch<'_> {
                     body.apparent_mass_kg[k],
                     &p.body_floor.pair(),
                 );
-                out.push(self.resolved(Found {
+                out.push(Touch {
                     key: ContactKey::Floor(ParticleId {
                         operator: i as u32,
                         kind,
@@ -255,7 +219,7 @@ impl ContactSearch<'_> {
                     point_m: DVec3::new(centre.x, centre.y, 0.0),
                     v_rel_m_s: -body.velocity_m_s[k],
                     law,
-                }));
+                });
             }
         }
     }

@@ -164,8 +164,6 @@ impl ContactSet {
                 bodies: step.bodies,
                 participants: step.participants,
                 obstacles: step.obstacles,
-                previous: &self.records,
-                dt_secs: step.dt_secs,
             };
             let (touches, blocks) = (&mut self.touches, &mut self.blocks);
             let (stale, result) = if parallel {
@@ -197,7 +195,7 @@ impl ContactSet {
                 out.events.push(ended(r, time_secs));
             }
             let previous = old.next_if(|r| r.key == touch.key);
-            debug_assert_eq!(previous.is_none(), touch.onset, "the search saw the same history");
+            let onset = previous.is_none();
             let mut record = match previous {
                 Some(r) => *r,
                 None => {
@@ -217,8 +215,14 @@ impl ContactSet {
                     }
                 }
             };
-            let force = touch.force;
-            record.spring_m = touch.spring_m;
+            let force = touch.law.force(
+                touch.overlap_m,
+                touch.normal,
+                touch.v_rel_m_s,
+                dt_secs,
+                onset,
+                &mut record.spring_m,
+            );
             let total = force.total_n();
             let magnitude = total.length();
             if magnitude > record.peak_force_n {

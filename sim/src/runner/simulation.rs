@@ -25,6 +25,9 @@ struct Advanced {
     events: [(u64, StepEvents); Self::MOST_EVENTS],
     len: usize,
     head_peak_m: f64,
+    /// The body's [`StepControl::fastest_m2_s2`] as of the next window
+    /// start (step control only); kept from call to call.
+    fastest_m2_s2: Option<f64>,
 }
 
 impl Advanced {
@@ -61,14 +64,8 @@ impl Advanced {
 }
 
 /// One operator as [`Simulation::advance_operators`] hands it out: its
-/// index, state, what it did, and its contact body with its fastest speed.
-type AdvanceItem<'a> = (
-    usize,
-    (
-        (&'a mut SimOperator, &'a mut Advanced),
-        (&'a mut ContactBody, &'a mut Option<f64>),
-    ),
-);
+/// index, state, what it did, and its contact body.
+type AdvanceItem<'a> = (usize, ((&'a mut SimOperator, &'a mut Advanced), &'a mut ContactBody));
 
 /// A running scenario: every operator, the contacts between them and the
 /// floor's motion, advanced by semi-implicit Euler (MODEL.md §6).
@@ -86,9 +83,6 @@ pub struct Simulation {
     scenario: Arc<ResolvedScenario>,
     operators: Vec<SimOperator>,
     bodies: Vec<ContactBody>,
-    /// Each body's [`StepControl::fastest_m2_s2`], as of the next window
-    /// start (step control only).
-    fastest_m2_s2: Vec<Option<f64>>,
     contacts: ContactSet,
     obstacles: Arc<ObstacleSet>,
     forces: ContactForces,
@@ -145,14 +139,20 @@ impl Simulation {
             1
         };
         let bodies: Vec<ContactBody> = operators.iter().map(SimOperator::contact_body).collect();
-        let fastest_m2_s2 = bodies.iter().map(StepControl::fastest_m2_s2).collect();
+        let advanced = bodies
+            .iter()
+            .map(|body| Advanced {
+                fastest_m2_s2: StepControl::fastest_m2_s2(body),
+                ..Advanced::default()
+            })
+            .collect();
         let tracker = RunTracker::new(&scenario, &operators);
         let injury = InjuryObserver::new(scenario.scenario.injury.clone(), &operators, &scenario.obstacles);
         Ok(Self {
             observers: vec![Box::new(injury)],
             contacts: ContactSet::new(scenario.scenario.contact.clone()),
             obstacles: scenario.obstacles.clone(),
-            advanced: vec![Advanced::default(); operators.len()],
+            advanced,
             floor_touches: Vec::new(),
             floor_touched: Vec::new(),
             control: StepControl::new(operators.len(), steps_per_coarse),
@@ -163,7 +163,6 @@ impl Simulation {
             scenario,
             operators,
             bodies,
-            fastest_m2_s2,
             forces: ContactForces::default(),
             step: 0,
             steps_total,
@@ -233,9 +232,9 @@ impl Simulation {
         let fixed = self.control.is_fixed();
         let window_start = self.control.is_window_start(self.step);
         if std::mem::take(&mut self.bodies_stale) {
-            for ((body, fastest), op) in self.bodies.iter_mut().zip(&mut self.fastest_m2_s2).zip(&self.operators) {
+            for ((body, advanced), op) in self.bodies.iter_mut().zip(&mut self.advanced).zip(&self.operators) {
                 *body = op.contact_body();
-                *fastest = StepControl::fastest_m2_s2(body);
+                advanced.fastest_m2_s2 = StepControl::fastest_m2_s2(body);
             }
         }
         // Under step control, the start of a window is where the steps are chosen.
@@ -257,7 +256,7 @@ impl Simulation {
             parallel && (window_start || self.parallel_with(self.threads(), self.control.fine_count()));
         let (contacts, forces, control) = (&mut self.contacts, &mut self.forces, &mut self.control);
         let (operators, bodies, obstacles) = (&self.operators, &self.bodies, &*self.obstacles);
-        let fastest_m2_s2 = &self.fastest_m2_s2;
+        let advanced = &self.advanced;
         let mut search = || {
             let step = |participants| SearchStep {
                 bodies,
@@ -269,7 +268,7 @@ impl Simulation {
             if choosing {
                 // The steps are chosen beside the contact search, from lists
                 // that cover every particle's reach through the window.
-                let most = StepControl::most_reach_m(fastest_m2_s2, window_secs);
+                let most = StepControl::most_reach_m(advanced.iter().map(|a| a.fastest_m2_s2), window_secs);
                 let margin_m = if StepControl::lists_cover(most, ContactSet::SKIN_M) {
                     most
                 } else {
@@ -414,7 +413,7 @@ impl Simulation {
         // that takes the window at once as it does.
         let fine_keeps_fastest = !self.control.is_fixed() && self.control.is_window_start(start + 1);
         // Each operator refreshes its own contact body, on its own thread.
-        let advance = |(i, ((op, advanced), (body, fastest))): AdvanceItem<'_>| {
+        let advance = |(i, ((op, advanced), body)): AdvanceItem<'_>| {
             advanced.clear();
             let ctx = match plan[i] {
                 OperatorStep::Skip => return,
@@ -437,14 +436,14 @@ impl Simulation {
                         advanced.head_peak_m = advanced.head_peak_m.max(head.distance(head_start_m[i]));
                     }
                     *body = op.contact_body();
-                    *fastest = StepControl::fastest_m2_s2(body);
+                    advanced.fastest_m2_s2 = StepControl::fastest_m2_s2(body);
                     return;
                 }
             };
             advanced.push(0, op.advance(ctx, &forces.applied_n[i], touches[i]));
             *body = op.contact_body();
             if plan[i] == OperatorStep::Coarse || fine_keeps_fastest {
-                *fastest = StepControl::fastest_m2_s2(body);
+                advanced.fastest_m2_s2 = StepControl::fastest_m2_s2(body);
             }
             let head = op.geometry.position(ParticleKind::Head).truncate();
             advanced.head_peak_m = head.distance(head_start_m[i]);
@@ -453,12 +452,11 @@ impl Simulation {
             let operators = &mut self.operators;
             let advanced = &mut self.advanced;
             let bodies = &mut self.bodies;
-            let fastest = &mut self.fastest_m2_s2;
             let mut parallel = || {
                 operators
                     .par_iter_mut()
                     .zip(advanced.par_iter_mut())
-                    .zip(bodies.par_iter_mut().zip(fastest.par_iter_mut()))
+                    .zip(bodies.par_iter_mut())
                     .enumerate()
                     .for_each(advance)
             };
@@ -470,7 +468,7 @@ impl Simulation {
             self.operators
                 .iter_mut()
                 .zip(self.advanced.iter_mut())
-                .zip(self.bodies.iter_mut().zip(self.fastest_m2_s2.iter_mut()))
+                .zip(self.bodies.iter_mut())
                 .enumerate()
                 .for_each(advance);
         }

@@ -119,11 +119,9 @@ impl StepControl {
     /// [`Self::fastest_m2_s2`]: the same number as from every particle,
     /// without a square root per particle (`f64::max` leaves NaN aside, in
     /// any order).
-    pub(crate) fn most_reach_m(fastest_m2_s2: &[Option<f64>], window_secs: f64) -> f64 {
+    pub(crate) fn most_reach_m(fastest_m2_s2: impl Iterator<Item = Option<f64>>, window_secs: f64) -> f64 {
         fastest_m2_s2
-            .iter()
             .flatten()
-            .copied()
             .reduce(f64::max)
             .map_or(0.0, |s| Self::reach_at_speed_m(s.sqrt(), window_secs))
     }
