@@ -42,6 +42,19 @@ fn run(scenario: &Arc<ResolvedScenario>, threads: Option<usize>) -> (Vec<u64>, S
     (digests, serde_json::to_string(&summary).unwrap(), summary)
 }
 
+/// Runs `scenario` on a 1-thread and a 2-thread pool, checks that every step
+/// and the summary are the same, and returns the summary and the step count.
+fn same_on_one_and_two_threads(scenario: Scenario) -> (Summary, usize) {
+    let scenario = Arc::new(resolve(scenario));
+    let (d1, json1, summary) = run(&scenario, Some(1));
+    let (d2, json2, _) = run(&scenario, Some(2));
+    if let Some(step) = first_difference(&d1, &d2) {
+        panic!("1 and 2 threads differ from step {step} on");
+    }
+    assert_eq!(json1, json2, "summaries differ between 1 and 2 threads");
+    (summary, d1.len())
+}
+
 fn first_difference(a: &[u64], b: &[u64]) -> Option<usize> {
     a.iter()
         .zip(b)
@@ -114,13 +127,7 @@ fn a_crowd_under_step_control_gives_identical_results_on_one_and_two_threads() {
 fn a_crowd_among_desks_under_step_control_gives_identical_results_on_one_and_two_threads() {
     let mut scenario = bench_workloads::crowd(144, 30_000);
     scenario.coarse_dt_secs = Some(Scenario::RECOMMENDED_COARSE_DT_SECS);
-    let scenario = Arc::new(resolve(scenario));
-    let (d1, json1, summary) = run(&scenario, Some(1));
-    let (d2, json2, _) = run(&scenario, Some(2));
-    if let Some(step) = first_difference(&d1, &d2) {
-        panic!("1 and 2 threads differ from step {step} on");
-    }
-    assert_eq!(json1, json2, "summaries differ between 1 and 2 threads");
+    let (summary, _) = same_on_one_and_two_threads(scenario);
     let obstacle_contacts = summary
         .events
         .iter()
@@ -160,13 +167,7 @@ fn crowd_on_one_and_two_threads(coarse_dt_secs: Option<f64>) -> Summary {
         motion,
     );
     scenario.coarse_dt_secs = coarse_dt_secs;
-    let scenario = Arc::new(resolve(scenario));
-    let (d1, json1, summary) = run(&scenario, Some(1));
-    let (d2, json2, _) = run(&scenario, Some(2));
-    if let Some(step) = first_difference(&d1, &d2) {
-        panic!("1 and 2 threads differ from step {step} on");
-    }
-    assert_eq!(json1, json2, "summaries differ between 1 and 2 threads");
+    let (summary, steps) = same_on_one_and_two_threads(scenario);
     let contacts = summary
         .events
         .iter()
@@ -180,7 +181,7 @@ fn crowd_on_one_and_two_threads(coarse_dt_secs: Option<f64>) -> Summary {
     eprintln!(
         "{} operators, {} steps, {contacts} contacts started, {walking} walking from {:?} s",
         summary.operators.len(),
-        d1.len(),
+        steps,
         summary.ground_motion.walk_trigger_secs
     );
     assert!(walking > 0, "nobody walked");
