@@ -31,6 +31,9 @@ impl ContactSearch<'_> {
     ///
     /// On one thread the lists are walked straight through, which for a
     /// few operators costs less than walking each operator's entries.
+    // Once per step: inlined into the step, as it was before 713e30b, for the
+    // serial cases (BENCHMARKS.md, 2026-12-22).
+    #[inline(always)]
     pub(super) fn all(&self, touches: &mut Vec<Touch>) {
         touches.clear();
         for &(a, b) in self.lists.pairs() {

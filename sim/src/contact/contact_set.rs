@@ -35,6 +35,9 @@ pub struct ContactForces {
 impl ContactForces {
     /// Makes every array `operators` long and zero, touching only the
     /// entries the last step wrote when the length is unchanged.
+    // Once per step: inlined into the step, as it was before 713e30b, for the
+    // serial cases (BENCHMARKS.md, 2026-12-22).
+    #[inline(always)]
     fn reset(&mut self, operators: usize) {
         let zero = [DVec3::ZERO; 3];
         if self.body_n.len() == operators && self.floor_n.len() == operators && self.applied_n.len() == operators {
@@ -183,6 +186,9 @@ impl ContactSet {
 
     /// The forces of this step's contacts, and every contact's history
     /// carried on from the last step.
+    // Once per step: inlined into the step, as it was before 713e30b, for the
+    // serial cases (BENCHMARKS.md, 2026-12-22).
+    #[inline(always)]
     fn resolve(&mut self, time_secs: f64, dt_secs: f64, out: &mut ContactForces) {
         // Two buffers swapped each step: no allocation once they have grown.
         std::mem::swap(&mut self.previous, &mut self.records);

@@ -87,6 +87,9 @@ impl NeighbourLists {
 
     /// Makes the lists again if any particle has moved more than
     /// `limit_m` since they were made, or the bodies are not those listed.
+    // Once per step: inlined into the step, as it was before 713e30b, for the
+    // serial cases (BENCHMARKS.md, 2026-12-22).
+    #[inline(always)]
     pub(crate) fn refresh(&mut self, bodies: &[ContactBody], obstacles: &ObstacleSet, limit_m: f64, parallel: bool) {
         if self.moved_beyond(bodies, limit_m) {
             self.rebuild(bodies, obstacles, parallel);
