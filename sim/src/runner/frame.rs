@@ -27,10 +27,15 @@ impl Frame {
     /// the steps in between go to those that want every step, and, while a
     /// contact is active, to those that want every step of a contact.
     pub fn is_for(&self, sink: &dyn super::FrameSink) -> bool {
+        Self::is_due(sink, self.on_output_rate, !self.contacts.is_empty())
+    }
+
+    /// [`Self::is_for`] before the frame is built: whether `sink` asks for a
+    /// frame of a step that is `on_output_rate` or not, with a contact
+    /// active or not. The runner asks this before it builds a frame at all.
+    pub fn is_due(sink: &dyn super::FrameSink, on_output_rate: bool, contact_active: bool) -> bool {
         sink.wants_frames()
-            && (self.on_output_rate
-                || sink.every_step()
-                || (!self.contacts.is_empty() && sink.every_step_during_contact()))
+            && (on_output_rate || sink.every_step() || (contact_active && sink.every_step_during_contact()))
     }
 }
 

@@ -300,9 +300,7 @@ impl Simulation {
         self.tracker
             .contacts(&self.operators, &self.forces, &self.obstacles, time_secs, sink);
         let on_output_rate = self.step.is_multiple_of(self.steps_per_frame);
-        let frame_due =
-            on_output_rate || sink.every_step() || (!self.forces.active.is_empty() && sink.every_step_during_contact());
-        if frame_due && sink.wants_frames() {
+        if Frame::is_due(sink, on_output_rate, !self.forces.active.is_empty()) {
             self.fill_frame(on_output_rate);
             sink.frame(&self.frame);
         }
