@@ -11,10 +11,12 @@ use crate::operator::ParticleKind;
 /// head or hip on the floor, among the operators in `participants` (all
 /// when `None`).
 ///
-/// Each operator's contacts are found from its own entries in the lists:
-/// the pairs it comes first in, its obstacles and its floor. Operators can
-/// so be searched in blocks on any thread; the contacts are put in key
-/// order after, which is the same order however they were found.
+/// In parallel, each operator's contacts are found from its own entries in
+/// the lists (the pairs it comes first in, its obstacles, its floor), in
+/// blocks of operators on any thread; on one thread the lists are walked
+/// straight down. The same function finds each kind of contact either way,
+/// and the contacts are put in key order after, which is the same order
+/// however they were found.
 pub(super) struct ContactSearch<'a> {
     pub(super) lists: &'a NeighbourLists,
     pub(super) params: &'a ContactParams,

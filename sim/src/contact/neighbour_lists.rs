@@ -105,24 +105,16 @@ impl NeighbourLists {
     /// `limit_m` since the lists were made; the lists must be of the bodies
     /// ([`Self::are_of`]).
     pub(crate) fn has_moved_beyond(&self, i: usize, body: &ContactBody, limit_m: f64) -> bool {
-        let limit = limit_m * limit_m;
-        body.position_m
-            .iter()
-            .zip(&self.listed_at_m[i])
-            .any(|(p, q)| p.distance_squared(*q) > limit)
+        moved_beyond(body, &self.listed_at_m[i], limit_m * limit_m)
     }
 
     fn moved_beyond(&self, bodies: &[ContactBody], limit_m: f64) -> bool {
-        if !self.are_of(bodies) {
-            return true;
-        }
-        let limit = limit_m * limit_m;
-        bodies.iter().zip(&self.listed_at_m).any(|(body, listed)| {
-            body.position_m
+        let limit_m2 = limit_m * limit_m;
+        !self.are_of(bodies)
+            || bodies
                 .iter()
-                .zip(listed)
-                .any(|(p, q)| p.distance_squared(*q) > limit)
-        })
+                .zip(&self.listed_at_m)
+                .any(|(body, listed)| moved_beyond(body, listed, limit_m2))
     }
 
     /// Makes the lists again for the bodies as they are.
@@ -233,6 +225,16 @@ impl NeighbourLists {
                     .is_some()
             })
     }
+}
+
+/// Whether a particle of `body` is more than `√limit_m2` from where it was
+/// `listed`.
+#[inline]
+fn moved_beyond(body: &ContactBody, listed: &[DVec3; 3], limit_m2: f64) -> bool {
+    body.position_m
+        .iter()
+        .zip(listed)
+        .any(|(p, q)| p.distance_squared(*q) > limit_m2)
 }
 
 /// Appends the obstacles within the skin of each of operator `op`'s
