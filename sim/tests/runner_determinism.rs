@@ -10,7 +10,7 @@ mod common;
 use std::sync::Arc;
 
 use common::operator_helpers::{digest, el_centro_files, record, resolve, state_bits, walker};
-use quakesway_sim::runner::{EventKind, NullSink, Simulation, Summary};
+use quakesway_sim::runner::{EventKind, Frame, FrameSink, NullSink, Simulation, Summary};
 use quakesway_sim::scenario::{
     Furniture, FurnitureKind, Layout, LayoutSource, ResolvedScenario, Scaling, Scenario, bench_workloads,
 };
@@ -18,6 +18,15 @@ use quakesway_sim::scenario::{
 /// Per-step digests of every operator's state and every contact force, and the
 /// summary as JSON.
 fn run(scenario: &Arc<ResolvedScenario>, threads: Option<usize>) -> (Vec<u64>, String, Summary) {
+    run_into(scenario, threads, &mut NullSink)
+}
+
+/// [`run`], feeding `sink`.
+fn run_into(
+    scenario: &Arc<ResolvedScenario>,
+    threads: Option<usize>,
+    sink: &mut dyn FrameSink,
+) -> (Vec<u64>, String, Summary) {
     let mut sim = Simulation::new(scenario.clone()).unwrap();
     if let Some(n) = threads {
         let pool = rayon::ThreadPoolBuilder::new().num_threads(n).build().unwrap();
@@ -35,7 +44,7 @@ fn run(scenario: &Arc<ResolvedScenario>, threads: Option<usize>) -> (Vec<u64>, S
         digest(states.chain(forces))
     };
     digests.push(fingerprint(&sim));
-    let summary = sim.run(&mut NullSink, 1, |sim| {
+    let summary = sim.run(sink, 1, |sim| {
         digests.push(fingerprint(sim));
         true
     });
@@ -138,6 +147,43 @@ fn a_crowd_among_desks_under_step_control_gives_identical_results_on_one_and_two
         obstacle_contacts > 0,
         "nobody touched a desk: the obstacle path did not run"
     );
+}
+
+/// Takes every step's frame, and counts them.
+struct EveryStep(usize);
+
+impl FrameSink for EveryStep {
+    fn frame(&mut self, _frame: &Frame) {
+        self.0 += 1;
+    }
+    fn every_step(&self) -> bool {
+        true
+    }
+}
+
+/// On more than one thread, a window start's search and the advance of the
+/// operators that take the whole window are one pass over the pool when no
+/// frame is due, and two when a sink wants this step's state between them
+/// (docs/step-control.md): the numbers are the same either way.
+#[test]
+fn a_crowd_gives_identical_results_whether_or_not_a_sink_takes_every_step() {
+    let mut scenario = bench_workloads::crowd(144, 30_000);
+    scenario.coarse_dt_secs = Some(Scenario::RECOMMENDED_COARSE_DT_SECS);
+    let scenario = Arc::new(resolve(scenario));
+    let (without, json_without, summary) = run(&scenario, Some(2));
+    let mut sink = EveryStep(0);
+    let (with, json_with, _) = run_into(&scenario, Some(2), &mut sink);
+    if let Some(step) = first_difference(&without, &with) {
+        panic!("with and without every step's frame differ from step {step} on");
+    }
+    assert_eq!(json_without, json_with, "summaries differ");
+    // Every call of `step` made a frame (a digest follows each but the
+    // last), and there were more calls than windows: some windows had
+    // operators at the contact step, so both kinds of window were compared.
+    assert_eq!(sink.0, with.len());
+    let windows = (summary.duration_secs / Scenario::RECOMMENDED_COARSE_DT_SECS).round() as usize;
+    eprintln!("{} calls of step over {windows} windows", sink.0);
+    assert!(sink.0 > windows + 1);
 }
 
 fn crowd_on_one_and_two_threads(coarse_dt_secs: Option<f64>) -> Summary {

@@ -27,7 +27,7 @@ pub(super) struct ContactSearch<'a> {
 
 impl ContactSearch<'_> {
     /// Operators per block when they are searched in parallel.
-    const BLOCK_OPERATORS: usize = 32;
+    pub(super) const BLOCK_OPERATORS: usize = 32;
 
     /// Every contact, in key order, in `touches`.
     ///
@@ -73,23 +73,33 @@ impl ContactSearch<'_> {
         let stale = blocks[..count]
             .par_iter_mut()
             .enumerate()
-            .map(|(block, out)| {
-                out.clear();
-                let start = block * Self::BLOCK_OPERATORS;
-                let mut stale = false;
-                for i in start..(start + Self::BLOCK_OPERATORS).min(n) {
-                    stale |= stale_limit_m.is_some_and(|l| self.lists.has_moved_beyond(i, &self.bodies[i], l));
-                    self.operator(i, out);
-                }
-                stale
-            })
+            .map(|(block, out)| self.block(block, out, stale_limit_m))
             .reduce(|| false, |a, b| a || b);
+        Self::gather(&blocks[..count], touches);
+        stale
+    }
+
+    /// The contacts of the operators of block `block` into `out`, and, with
+    /// `stale_limit_m`, whether one of their particles has moved more than
+    /// that since the lists were made.
+    pub(super) fn block(&self, block: usize, out: &mut Vec<Touch>, stale_limit_m: Option<f64>) -> bool {
+        out.clear();
+        let start = block * Self::BLOCK_OPERATORS;
+        let mut stale = false;
+        for i in start..(start + Self::BLOCK_OPERATORS).min(self.bodies.len()) {
+            stale |= stale_limit_m.is_some_and(|l| self.lists.has_moved_beyond(i, &self.bodies[i], l));
+            self.operator(i, out);
+        }
+        stale
+    }
+
+    /// The contacts of `blocks`, in key order, in `touches`.
+    pub(super) fn gather(blocks: &[Vec<Touch>], touches: &mut Vec<Touch>) {
         touches.clear();
-        for found in &blocks[..count] {
+        for found in blocks {
             touches.extend_from_slice(found);
         }
         touches.sort_unstable_by_key(|t| t.key);
-        stale
     }
 
     fn takes_part(&self, op: usize) -> bool {

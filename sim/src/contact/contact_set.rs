@@ -1,4 +1,5 @@
 use glam::DVec3;
+use rayon::prelude::*;
 
 use super::contact_record::ContactRecord;
 use super::contact_search::ContactSearch;
@@ -182,6 +183,55 @@ impl ContactSet {
             self.lists.rebuild(step.bodies, step.obstacles, parallel);
             check = None;
         }
+    }
+
+    /// Operators per block in [`Self::step_in_blocks`].
+    pub(crate) const BLOCK_OPERATORS: usize = ContactSearch::BLOCK_OPERATORS;
+
+    /// [`Self::step_with`] in parallel, with the caller's work on each block
+    /// of [`Self::BLOCK_OPERATORS`] operators done in the same task as that
+    /// block's search: `work` yields one item per block, in block order, and
+    /// `per_block(block, item, lists)` runs on it beside the block's search,
+    /// with the lists (made since no particle has moved more than `skin/2 −
+    /// margin_m`) that the search reads. One pass over the pool instead of
+    /// two: on 2 cores of a VM every hand-over costs a wake-up of tens of µs
+    /// (BENCHMARKS.md). `per_block` must leave `step.bodies` as they are;
+    /// the contacts are the same as [`Self::step_with`]'s.
+    pub(crate) fn step_in_blocks<B: Send>(
+        &mut self,
+        step: &SearchStep,
+        out: &mut ContactForces,
+        margin_m: f64,
+        work: impl IndexedParallelIterator<Item = B>,
+        per_block: impl Fn(usize, B, &NeighbourLists) + Sync,
+    ) {
+        out.reset(step.bodies.len());
+        let limit_m = 0.5 * self.lists.skin_m() - margin_m;
+        // Checked before, not beside, the search: `per_block` may act on
+        // what the lists say, so they must be right the first time.
+        self.lists.refresh(step.bodies, step.obstacles, limit_m, true);
+        let search = ContactSearch {
+            lists: &self.lists,
+            params: &self.params,
+            bodies: step.bodies,
+            participants: step.participants,
+            obstacles: step.obstacles,
+        };
+        let count = step.bodies.len().div_ceil(Self::BLOCK_OPERATORS);
+        self.blocks.resize_with(count, Vec::new);
+        self.blocks[..count]
+            .par_iter_mut()
+            .zip(work)
+            .enumerate()
+            // A block at a time: a block's work may be a whole window of
+            // its operators, and the pass ends when the slowest block does.
+            .with_max_len(1)
+            .for_each(|(block, (found, item))| {
+                search.block(block, found, None);
+                per_block(block, item, search.lists);
+            });
+        ContactSearch::gather(&self.blocks[..count], &mut self.touches);
+        self.resolve(step.time_secs, step.dt_secs, out);
     }
 
     /// The forces of this step's contacts, and every contact's history

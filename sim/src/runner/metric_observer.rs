@@ -1,16 +1,17 @@
-use super::{SimOperator, Summary};
+use super::Summary;
 use crate::contact::ContactForces;
 
-/// One step as the metric observers see it: the state the step started from
-/// and the contact forces that act over it.
+/// One step as the metric observers see it: the contact forces that act
+/// over it. The operators' own state is not part of it: at a window start
+/// those that take the whole window may already have been advanced
+/// (docs/step-control.md), so a metric of their state is taken as they are
+/// advanced, as the head displacement is.
 #[derive(Clone, Copy, Debug)]
 pub struct ObservedStep<'a> {
     /// When the step starts, s.
     pub time_secs: f64,
     /// How long it lasts, s: the forces act over `[time, time + dt]`.
     pub dt_secs: f64,
-    /// Every operator, in scenario order.
-    pub operators: &'a [SimOperator],
     /// The contact forces of the step.
     pub forces: &'a ContactForces,
 }

@@ -1,5 +1,3 @@
-use glam::DVec2;
-
 use super::sim_operator::StepEvents;
 use super::{
     Event, EventKind, FrameSink, GroundMotionSummary, ObstacleHit, OperatorSummary, SimOperator, Summary, WorstContact,
@@ -13,7 +11,6 @@ use crate::scenario::ResolvedScenario;
 #[derive(Clone, Debug)]
 pub(crate) struct RunTracker {
     operators: Vec<OperatorSummary>,
-    head_start_m: Vec<DVec2>,
     events: Vec<Event>,
     worst: Option<WorstContact>,
 }
@@ -27,10 +24,6 @@ impl RunTracker {
                     name: op.name.clone(),
                     ..OperatorSummary::default()
                 })
-                .collect(),
-            head_start_m: operators
-                .iter()
-                .map(|op| op.geometry.position(ParticleKind::Head).truncate())
                 .collect(),
             events: Vec::new(),
             worst: None,
@@ -233,11 +226,6 @@ impl RunTracker {
                 },
             );
         }
-    }
-
-    /// Where each operator's head started, m.
-    pub(crate) fn head_start_m(&self) -> &[DVec2] {
-        &self.head_start_m
     }
 
     /// A head displacement of operator `i` within a step, m.

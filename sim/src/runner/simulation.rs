@@ -1,71 +1,22 @@
 use std::sync::Arc;
 
-use glam::DVec3;
-use rayon::prelude::*;
+use glam::{DVec2, DVec3};
 
+use super::advanced::Advanced;
+use super::operator_advance::OperatorAdvance;
 use super::operator_step::OperatorStep;
-use super::sim_operator::{CoarseStep, StepContext, StepEvents};
+use super::sim_operator::{CoarseStep, StepContext};
 use super::step_control::StepControl;
 use super::{
     Frame, FrameSink, InjuryObserver, MetricObserver, ObservedStep, OperatorFrame, RunTracker, SimOperator, Summary,
 };
-use crate::contact::{ContactBody, ContactForces, ContactKey, ContactSet, SearchStep};
+use crate::contact::{ContactBody, ContactForces, ContactKey, ContactSet};
 use crate::control::ControlError;
 use crate::obstacle::ObstacleSet;
 use crate::operator::ParticleKind;
 use crate::scenario::ResolvedScenario;
 
-/// What one operator did in one call of [`Simulation::step`]: its events,
-/// each with the contact step of the window it came in, and how far from
-/// its start its head went (for an operator alone in its window,
-/// docs/step-control.md, the farthest of all its steps). Each operator
-/// works these out on its own thread as it is advanced.
-#[derive(Clone, Copy, Debug, Default)]
-struct Advanced {
-    events: [(u64, StepEvents); Self::MOST_EVENTS],
-    len: usize,
-    head_peak_m: f64,
-    /// The body's [`StepControl::fastest_m2_s2`] as of the next window
-    /// start (step control only); kept from call to call.
-    fastest_m2_s2: Option<f64>,
-}
-
-impl Advanced {
-    /// Walking start, goal and fall: an operator alone in a window cannot
-    /// land, so it has at most these three steps with events.
-    const MOST_EVENTS: usize = 3;
-
-    fn clear(&mut self) {
-        self.len = 0;
-        self.head_peak_m = 0.0;
-    }
-
-    /// Keeps the events of the `k`-th contact step of the window, if any.
-    fn push(&mut self, k: u64, events: StepEvents) {
-        if events == StepEvents::default() {
-            return;
-        }
-        if self.len < Self::MOST_EVENTS {
-            self.events[self.len] = (k, events);
-            self.len += 1;
-        } else {
-            // Not reached (see MOST_EVENTS); kept rather than lost.
-            let last = &mut self.events[Self::MOST_EVENTS - 1].1;
-            last.walking_started |= events.walking_started;
-            last.reached_goal |= events.reached_goal;
-            last.fell = last.fell.or(events.fell);
-            last.down = last.down.or(events.down);
-        }
-    }
-
-    fn events(&self) -> &[(u64, StepEvents)] {
-        &self.events[..self.len]
-    }
-}
-
-/// One operator as [`Simulation::advance_operators`] hands it out: its
-/// index, state, what it did, and its contact body.
-type AdvanceItem<'a> = (usize, ((&'a mut SimOperator, &'a mut Advanced), &'a mut ContactBody));
+mod window_start;
 
 /// A running scenario: every operator, the contacts between them and the
 /// floor's motion, advanced by semi-implicit Euler (MODEL.md §6).
@@ -83,6 +34,12 @@ pub struct Simulation {
     scenario: Arc<ResolvedScenario>,
     operators: Vec<SimOperator>,
     bodies: Vec<ContactBody>,
+    /// The bodies as they will be after the operators taking the window in
+    /// one go are advanced, at a window start searched with them in one
+    /// pass ([`Self::choose_and_advance`]): the search reads `bodies` meanwhile.
+    next_bodies: Vec<ContactBody>,
+    /// Where each operator's head started, m.
+    head_start_m: Vec<DVec2>,
     contacts: ContactSet,
     obstacles: Arc<ObstacleSet>,
     forces: ContactForces,
@@ -141,10 +98,7 @@ impl Simulation {
         let bodies: Vec<ContactBody> = operators.iter().map(SimOperator::contact_body).collect();
         let advanced = bodies
             .iter()
-            .map(|body| Advanced {
-                fastest_m2_s2: StepControl::fastest_m2_s2(body),
-                ..Advanced::default()
-            })
+            .map(|body| Advanced::starting(StepControl::fastest_m2_s2(body)))
             .collect();
         let tracker = RunTracker::new(&scenario, &operators);
         let injury = InjuryObserver::new(scenario.scenario.injury.clone(), &operators, &scenario.obstacles);
@@ -161,7 +115,12 @@ impl Simulation {
             at_rest: 0,
             pool: None,
             scenario,
+            head_start_m: operators
+                .iter()
+                .map(|op| op.geometry.position(ParticleKind::Head).truncate())
+                .collect(),
             operators,
+            next_bodies: bodies.clone(),
             bodies,
             forces: ContactForces::default(),
             step: 0,
@@ -254,75 +213,19 @@ impl Simulation {
         // Inside a window, a search among few operators costs less than handing it out.
         let search_parallel =
             parallel && (window_start || self.parallel_with(self.threads(), self.control.fine_count()));
-        let (contacts, forces, control) = (&mut self.contacts, &mut self.forces, &mut self.control);
-        let (operators, bodies, obstacles) = (&self.operators, &self.bodies, &*self.obstacles);
-        let advanced = &self.advanced;
-        let mut search = || {
-            let step = |participants| SearchStep {
-                bodies,
-                participants,
-                obstacles,
-                time_secs,
-                dt_secs: dt,
-            };
-            if choosing {
-                // The steps are chosen beside the contact search, from lists
-                // that cover every particle's reach through the window.
-                let most = StepControl::most_reach_m(advanced.iter().map(|a| a.fastest_m2_s2), window_secs);
-                let margin_m = if StepControl::lists_cover(most, ContactSet::SKIN_M) {
-                    most
-                } else {
-                    0.0
-                };
-                contacts.step_with(&step(None), forces, margin_m, parallel, |lists| {
-                    control.choose(
-                        operators,
-                        bodies,
-                        lists,
-                        obstacles,
-                        time_secs,
-                        window_secs,
-                        most,
-                        walk_trigger_secs,
-                        parallel,
-                    )
-                });
-            } else {
-                // Inside a window only the operators at the contact step can touch.
-                let participants = (!window_start).then(|| control.participants());
-                contacts.step_with(&step(participants), forces, 0.0, search_parallel, |_| ());
-            }
-        };
-        match &self.pool {
-            Some(pool) if parallel => pool.install(search),
-            _ => search(),
-        }
-        self.tracker
-            .contacts(&self.operators, &self.forces, &self.obstacles, time_secs, sink);
-        let on_output_rate = self.step.is_multiple_of(self.steps_per_frame);
-        if Frame::is_due(sink, on_output_rate, !self.forces.active.is_empty()) {
-            self.fill_frame(on_output_rate);
-            sink.frame(&self.frame);
-        }
-        if self.is_finished() {
-            return;
-        }
-
-        // A window nobody needs the contact step in is one step for all.
-        let jump = choosing && self.control.fine_count() == 0;
         let fine_ctx = StepContext {
             time_secs,
             dt_secs: dt,
             floor_m_s2: self.scenario.ground_motion.acceleration_at(time_secs),
             vertical_motion: self.scenario.scenario.vertical_motion,
-            walk_trigger_secs: self.scenario.walk_trigger_secs,
+            walk_trigger_secs,
             formulation: self.scenario.scenario.contact_formulation,
             kinetic_energy: self.scenario.scenario.kinetic_energy,
             coarse: None,
         };
         let coarse_end_secs = (self.step + window_steps) as f64 * dt;
         let coarse_ctx = StepContext {
-            dt_secs: window_steps as f64 * dt,
+            dt_secs: window_secs,
             coarse: choosing.then(|| CoarseStep {
                 floor_mid_m_s2: self
                     .scenario
@@ -333,10 +236,37 @@ impl Simulation {
             }),
             ..fine_ctx
         };
+        let on_output_rate = self.step.is_multiple_of(self.steps_per_frame);
+        // The operators that take the window in one go are advanced in the
+        // search's own pass when nobody needs this step's state after it:
+        // no frame is due, contact or not. Their contact forces are zero
+        // (nothing is in reach) and the rest wait for theirs, so the numbers
+        // are those of the search, then the advance.
+        let fused = choosing && parallel && !Frame::is_due(sink, on_output_rate, true);
+        // The fastest speeds are read at window starts only: a body that
+        // takes the contact step leaves its own before the next one, a body
+        // that takes the window at once as it does.
+        let fine_keeps_fastest = !fixed && self.control.is_window_start(self.step + 1);
+        if fused {
+            self.choose_and_advance(&fine_ctx, &coarse_ctx, window_steps, fine_keeps_fastest, window_secs);
+        } else {
+            self.search(choosing, parallel, search_parallel, time_secs, window_secs);
+        }
+        self.tracker
+            .contacts(&self.operators, &self.forces, &self.obstacles, time_secs, sink);
+        if Frame::is_due(sink, on_output_rate, !self.forces.active.is_empty()) {
+            self.fill_frame(on_output_rate);
+            sink.frame(&self.frame);
+        }
+        if self.is_finished() {
+            return;
+        }
+
+        // A window nobody needs the contact step in is one step for all.
+        let jump = choosing && self.control.fine_count() == 0;
         let observed = ObservedStep {
             time_secs,
             dt_secs: if jump { coarse_ctx.dt_secs } else { dt },
-            operators: &self.operators,
             forces: &self.forces,
         };
         for observer in &mut self.observers {
@@ -364,7 +294,30 @@ impl Simulation {
         let alone = if choosing { self.control.alone_count() } else { 0 };
         self.operator_steps += (advancing + alone * (window_steps as usize - 1)) as u64;
         let start = self.step;
-        self.advance_operators(&fine_ctx, &coarse_ctx, advancing, start, window_steps);
+        let advance = OperatorAdvance::new(
+            &fine_ctx,
+            &coarse_ctx,
+            &self.scenario.ground_motion,
+            &self.head_start_m,
+            start,
+            window_steps,
+            fine_keeps_fastest,
+        );
+        // After a fused search only those at the contact step are left.
+        let (advancing, fine_only) = if fused {
+            (self.control.fine_count(), true)
+        } else {
+            (advancing, false)
+        };
+        let parallel = self.parallel_with(self.threads(), advancing);
+        let (operators, advanced, bodies) = (&mut self.operators, &mut self.advanced, &mut self.bodies);
+        let plan = self.control.plan();
+        let (forces, touches) = (&self.forces.applied_n, &self.floor_touches);
+        let mut advance_all = || advance.all(operators, advanced, bodies, plan, forces, touches, parallel, fine_only);
+        match &self.pool {
+            Some(pool) if parallel => pool.install(advance_all),
+            _ => advance_all(),
+        }
         self.step += if jump { window_steps } else { 1 };
         let after = self.time_secs();
         let after_coarse = (start + window_steps) as f64 * dt;
@@ -387,88 +340,6 @@ impl Simulation {
         }
         if choosing {
             self.control.plan_inside_window();
-        }
-    }
-
-    /// Advances every operator as the step control's plan says, from step
-    /// `start`, in a window of `window_steps` contact steps.
-    fn advance_operators(
-        &mut self,
-        fine_ctx: &StepContext,
-        coarse_ctx: &StepContext,
-        advancing: usize,
-        start: u64,
-        window_steps: u64,
-    ) {
-        let forces = &self.forces;
-        let touches = &self.floor_touches;
-        let plan = self.control.plan();
-        let ground = &self.scenario.ground_motion;
-        let head_start_m = self.tracker.head_start_m();
-        let dt = fine_ctx.dt_secs;
-        // The fastest speeds are read at window starts only: a body that
-        // takes the contact step leaves its own before the next one, a body
-        // that takes the window at once as it does.
-        let fine_keeps_fastest = !self.control.is_fixed() && self.control.is_window_start(start + 1);
-        // Each operator refreshes its own contact body, on its own thread.
-        let advance = |(i, ((op, advanced), body)): AdvanceItem<'_>| {
-            advanced.clear();
-            let ctx = match plan[i] {
-                OperatorStep::Skip => return,
-                OperatorStep::Fine => fine_ctx,
-                OperatorStep::Coarse => coarse_ctx,
-                OperatorStep::Alone => {
-                    // Every contact step of the window, as the steps of the
-                    // whole scenario would take them, without contact forces
-                    // (nothing is in reach) and without floor touches.
-                    let none = [DVec3::ZERO; 3];
-                    for k in 0..window_steps {
-                        let time_secs = (start + k) as f64 * dt;
-                        let ctx = StepContext {
-                            time_secs,
-                            floor_m_s2: ground.acceleration_at(time_secs),
-                            ..*fine_ctx
-                        };
-                        advanced.push(k, op.advance(&ctx, &none, None));
-                        let head = op.geometry.position(ParticleKind::Head).truncate();
-                        advanced.head_peak_m = advanced.head_peak_m.max(head.distance(head_start_m[i]));
-                    }
-                    *body = op.contact_body();
-                    advanced.fastest_m2_s2 = StepControl::fastest_m2_s2(body);
-                    return;
-                }
-            };
-            advanced.push(0, op.advance(ctx, &forces.applied_n[i], touches[i]));
-            *body = op.contact_body();
-            if plan[i] == OperatorStep::Coarse || fine_keeps_fastest {
-                advanced.fastest_m2_s2 = StepControl::fastest_m2_s2(body);
-            }
-            let head = op.geometry.position(ParticleKind::Head).truncate();
-            advanced.head_peak_m = head.distance(head_start_m[i]);
-        };
-        if self.parallel_with(self.threads(), advancing) {
-            let operators = &mut self.operators;
-            let advanced = &mut self.advanced;
-            let bodies = &mut self.bodies;
-            let mut parallel = || {
-                operators
-                    .par_iter_mut()
-                    .zip(advanced.par_iter_mut())
-                    .zip(bodies.par_iter_mut())
-                    .enumerate()
-                    .for_each(advance)
-            };
-            match &self.pool {
-                Some(pool) => pool.install(parallel),
-                None => parallel(),
-            }
-        } else {
-            self.operators
-                .iter_mut()
-                .zip(self.advanced.iter_mut())
-                .zip(self.bodies.iter_mut())
-                .enumerate()
-                .for_each(advance);
         }
     }
 

@@ -2,9 +2,8 @@ use rayon::prelude::*;
 
 use super::SimOperator;
 use super::operator_step::OperatorStep;
-use crate::contact::{ContactBody, NeighbourLists, Posture};
-use crate::obstacle::ObstacleSet;
-use crate::operator::{OperatorMode, ParticleKind};
+use super::window_choice::WindowChoice;
+use crate::contact::{ContactBody, Posture};
 
 /// Step control (docs/step-control.md): time is cut into windows of one
 /// coarse step. At the start of each window, an operator that could touch
@@ -135,59 +134,10 @@ impl StepControl {
         most_reach_m < 0.4 * skin_m
     }
 
-    /// Chooses, at the start of a window of `window_secs`, which operators
-    /// take the contact step through it, from the state at `time_secs`;
-    /// `parallel` on the current rayon pool. `most_reach_m` is
-    /// [`Self::most_reach_m`], and `lists` must have been made since no
-    /// particle moved more than `skin/2 − most_reach_m`.
-    ///
-    /// Each operator's choice reads the state and the lists only, so it is
-    /// the same on any thread.
-    pub(crate) fn choose(
-        &mut self,
-        operators: &[SimOperator],
-        bodies: &[ContactBody],
-        lists: &NeighbourLists,
-        obstacles: &ObstacleSet,
-        time_secs: f64,
-        window_secs: f64,
-        most_reach_m: f64,
-        walk_trigger_secs: Option<f64>,
-        parallel: bool,
-    ) {
-        let h = window_secs;
-        let everyone_near = !Self::lists_cover(most_reach_m, lists.skin_m());
-        // Whether the operator takes the contact step, whether its contacts
-        // are looked for inside the window, and how it advances.
-        let one = |i: usize, op: &SimOperator| -> (bool, bool, OperatorStep) {
-            let body = &bodies[i];
-            let down = op.state.mode == OperatorMode::Down;
-            let own = match op.state.mode {
-                OperatorMode::Falling => true,
-                OperatorMode::Down => false,
-                OperatorMode::Standing | OperatorMode::Walking => op.near_event(time_secs, h, walk_trigger_secs),
-            };
-            let reach = [0, 1, 2].map(|k| Self::reach_m(body, k, h));
-            // A body at rest takes no step, however near the others are.
-            let near = !down
-                && (everyone_near
-                    || lists.is_near(i, bodies, obstacles, &reach, |j, k| Self::reach_m(&bodies[j], k, h)));
-            // An operator at the contact step for an event of its own, that
-            // nothing can touch through the window, takes all its contact
-            // steps at once: no other body, obstacle or the floor is within
-            // its reach, so each one's contact forces would be zero.
-            let alone = own && !near && clear_of_the_floor(body, &reach);
-            // A body at rest does not move: it only needs its contacts found.
-            let fine = (own || near) && !down && !alone;
-            let plan = if fine {
-                OperatorStep::Fine
-            } else if alone {
-                OperatorStep::Alone
-            } else {
-                OperatorStep::Coarse
-            };
-            (fine, fine || down, plan)
-        };
+    /// Chooses, at the start of a window, which operators take the contact
+    /// step through it, as `choice` has it; `parallel` on the current rayon
+    /// pool.
+    pub(crate) fn choose(&mut self, operators: &[SimOperator], choice: &WindowChoice, parallel: bool) {
         if parallel {
             let outputs = self
                 .fine
@@ -198,7 +148,7 @@ impl StepControl {
                 .par_iter()
                 .zip(outputs)
                 .enumerate()
-                .for_each(|(i, (op, ((fine, participant), plan)))| (*fine, *participant, *plan) = one(i, op));
+                .for_each(|(i, (op, ((fine, participant), plan)))| (*fine, *participant, *plan) = choice.of(i, op));
         } else {
             let outputs = self
                 .fine
@@ -209,8 +159,28 @@ impl StepControl {
                 .iter()
                 .zip(outputs)
                 .enumerate()
-                .for_each(|(i, (op, ((fine, participant), plan)))| (*fine, *participant, *plan) = one(i, op));
+                .for_each(|(i, (op, ((fine, participant), plan)))| (*fine, *participant, *plan) = choice.of(i, op));
         }
+        self.chosen();
+    }
+
+    /// The choices of [`Self::choose`] in blocks of `size` operators, for a
+    /// caller that makes them itself, block by block on any thread, with
+    /// [`WindowChoice::of`]: whether each takes the contact step, whether
+    /// it takes part in the search, and its plan. [`Self::chosen`] then
+    /// counts them.
+    pub(crate) fn choices_in_blocks(
+        &mut self,
+        size: usize,
+    ) -> impl IndexedParallelIterator<Item = ((&mut [bool], &mut [bool]), &mut [OperatorStep])> {
+        self.fine
+            .par_chunks_mut(size)
+            .zip(self.participants.par_chunks_mut(size))
+            .zip(self.plan.par_chunks_mut(size))
+    }
+
+    /// Counts the operators at the contact step once all are chosen.
+    pub(crate) fn chosen(&mut self) {
         self.fine_count = self.fine.iter().filter(|f| **f).count();
     }
 
@@ -225,14 +195,4 @@ impl StepControl {
             *plan = if fine { OperatorStep::Fine } else { OperatorStep::Skip };
         }
     }
-}
-
-/// Whether none of a body's head and hip can reach the floor within its
-/// reaches (MODEL.md §3.4: only a falling body has floor contacts, and the
-/// feet stand on it by construction).
-fn clear_of_the_floor(body: &ContactBody, reach_m: &[f64; 3]) -> bool {
-    [ParticleKind::Head, ParticleKind::Hip].iter().all(|kind| {
-        let k = kind.index();
-        body.position_m[k].z - body.radius_m[k] > reach_m[k]
-    })
 }

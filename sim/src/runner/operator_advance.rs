@@ -1,0 +1,147 @@
+use glam::{DVec2, DVec3};
+use rayon::prelude::*;
+
+use super::advanced::Advanced;
+use super::operator_step::OperatorStep;
+use super::step_control::StepControl;
+use super::{SimOperator, StepContext};
+use crate::contact::ContactBody;
+use crate::ground_motion::GroundMotion;
+use crate::operator::ParticleKind;
+
+/// How every operator is advanced in one call of [`super::Simulation::step`]
+/// (MODEL.md §6, docs/step-control.md): what is common to all of them, and
+/// the advance of one, which reads and writes that operator's own state
+/// only, so operators can be advanced on any thread.
+pub(super) struct OperatorAdvance<'a> {
+    /// A contact step from the step's start.
+    fine_ctx: &'a StepContext,
+    /// A coarse step through the window, at a window start.
+    coarse_ctx: &'a StepContext,
+    ground: &'a GroundMotion,
+    /// Where each operator's head started, m.
+    head_start_m: &'a [DVec2],
+    /// The step the window started at, and its contact steps.
+    start: u64,
+    window_steps: u64,
+    /// Whether a body at the contact step keeps its fastest speed: only
+    /// the last step of a window, whose end the next window start reads.
+    fine_keeps_fastest: bool,
+}
+
+impl<'a> OperatorAdvance<'a> {
+    /// The advance from step `start` of a window of `window_steps` contact
+    /// steps, by `fine_ctx` at the contact step and `coarse_ctx` through
+    /// the window; see the fields for the rest.
+    pub(super) fn new(
+        fine_ctx: &'a StepContext,
+        coarse_ctx: &'a StepContext,
+        ground: &'a GroundMotion,
+        head_start_m: &'a [DVec2],
+        start: u64,
+        window_steps: u64,
+        fine_keeps_fastest: bool,
+    ) -> Self {
+        Self {
+            fine_ctx,
+            coarse_ctx,
+            ground,
+            head_start_m,
+            start,
+            window_steps,
+            fine_keeps_fastest,
+        }
+    }
+
+    /// Advances operator `i` as `plan` says, with contact forces `forces_n`
+    /// and floor touch `floor_touch`, noting what it did in `advanced` and
+    /// writing its contact body into `body`.
+    #[expect(clippy::too_many_arguments, reason = "one operator's own state, split by owner")]
+    #[inline]
+    pub(super) fn one(
+        &self,
+        i: usize,
+        plan: OperatorStep,
+        op: &mut SimOperator,
+        advanced: &mut Advanced,
+        body: &mut ContactBody,
+        forces_n: &[DVec3; 3],
+        floor_touch: Option<ParticleKind>,
+    ) {
+        advanced.clear();
+        let ctx = match plan {
+            OperatorStep::Skip => return,
+            OperatorStep::Fine => self.fine_ctx,
+            OperatorStep::Coarse => self.coarse_ctx,
+            OperatorStep::Alone => {
+                // Every contact step of the window, as the steps of the
+                // whole scenario would take them, without contact forces
+                // (nothing is in reach) and without floor touches.
+                let none = [DVec3::ZERO; 3];
+                let dt = self.fine_ctx.dt_secs;
+                for k in 0..self.window_steps {
+                    let time_secs = (self.start + k) as f64 * dt;
+                    let ctx = StepContext {
+                        time_secs,
+                        floor_m_s2: self.ground.acceleration_at(time_secs),
+                        ..*self.fine_ctx
+                    };
+                    advanced.push(k, op.advance(&ctx, &none, None));
+                    let head = op.geometry.position(ParticleKind::Head).truncate();
+                    advanced.head_peak_m = advanced.head_peak_m.max(head.distance(self.head_start_m[i]));
+                }
+                *body = op.contact_body();
+                advanced.fastest_m2_s2 = StepControl::fastest_m2_s2(body);
+                return;
+            }
+        };
+        advanced.push(0, op.advance(ctx, forces_n, floor_touch));
+        *body = op.contact_body();
+        if plan == OperatorStep::Coarse || self.fine_keeps_fastest {
+            advanced.fastest_m2_s2 = StepControl::fastest_m2_s2(body);
+        }
+        let head = op.geometry.position(ParticleKind::Head).truncate();
+        advanced.head_peak_m = head.distance(self.head_start_m[i]);
+    }
+}
+
+impl OperatorAdvance<'_> {
+    /// Advances every operator as `plan` says, with this step's contact
+    /// forces and floor touches, `parallel` on the current rayon pool; with
+    /// `fine_only`, only those at the contact step (the others took the
+    /// window in the search's pass). Each operator's arithmetic is its own,
+    /// so the results are the same on any thread count.
+    #[expect(clippy::too_many_arguments, reason = "the operators' state, split by owner")]
+    pub(super) fn all(
+        &self,
+        operators: &mut [SimOperator],
+        advanced: &mut [Advanced],
+        bodies: &mut [ContactBody],
+        plan: &[OperatorStep],
+        forces_n: &[[DVec3; 3]],
+        floor_touches: &[Option<ParticleKind>],
+        parallel: bool,
+        fine_only: bool,
+    ) {
+        let one = |(i, ((op, advanced), body)): (usize, ((&mut SimOperator, &mut Advanced), &mut ContactBody))| {
+            if !fine_only || plan[i] == OperatorStep::Fine {
+                self.one(i, plan[i], op, advanced, body, &forces_n[i], floor_touches[i]);
+            }
+        };
+        if parallel {
+            operators
+                .par_iter_mut()
+                .zip(advanced.par_iter_mut())
+                .zip(bodies.par_iter_mut())
+                .enumerate()
+                .for_each(one);
+        } else {
+            operators
+                .iter_mut()
+                .zip(advanced.iter_mut())
+                .zip(bodies.iter_mut())
+                .enumerate()
+                .for_each(one);
+        }
+    }
+}

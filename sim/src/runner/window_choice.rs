@@ -1,0 +1,71 @@
+use super::SimOperator;
+use super::operator_step::OperatorStep;
+use super::step_control::StepControl;
+use crate::contact::{ContactBody, NeighbourLists};
+use crate::obstacle::ObstacleSet;
+use crate::operator::{OperatorMode, ParticleKind};
+
+/// What step control weighs at the start of a window (docs/step-control.md):
+/// the bodies, the neighbour lists and the obstacles as they are, and the
+/// window. Each operator's choice reads these and its own state only, so
+/// it is the same on any thread.
+pub(crate) struct WindowChoice<'a> {
+    pub(crate) bodies: &'a [ContactBody],
+    /// Made since no particle moved more than `skin/2 − most_reach_m`.
+    pub(crate) lists: &'a NeighbourLists,
+    pub(crate) obstacles: &'a ObstacleSet,
+    pub(crate) time_secs: f64,
+    pub(crate) window_secs: f64,
+    /// [`StepControl::most_reach_m`].
+    pub(crate) most_reach_m: f64,
+    pub(crate) walk_trigger_secs: Option<f64>,
+}
+
+impl WindowChoice<'_> {
+    /// Whether operator `i` takes the contact step, whether its contacts
+    /// are looked for inside the window, and how it advances.
+    #[inline]
+    pub(crate) fn of(&self, i: usize, op: &SimOperator) -> (bool, bool, OperatorStep) {
+        let (bodies, h) = (self.bodies, self.window_secs);
+        let everyone_near = !StepControl::lists_cover(self.most_reach_m, self.lists.skin_m());
+        let body = &bodies[i];
+        let down = op.state.mode == OperatorMode::Down;
+        let own = match op.state.mode {
+            OperatorMode::Falling => true,
+            OperatorMode::Down => false,
+            OperatorMode::Standing | OperatorMode::Walking => op.near_event(self.time_secs, h, self.walk_trigger_secs),
+        };
+        let reach = [0, 1, 2].map(|k| StepControl::reach_m(body, k, h));
+        // A body at rest takes no step, however near the others are.
+        let near = !down
+            && (everyone_near
+                || self.lists.is_near(i, bodies, self.obstacles, &reach, |j, k| {
+                    StepControl::reach_m(&bodies[j], k, h)
+                }));
+        // An operator at the contact step for an event of its own, that
+        // nothing can touch through the window, takes all its contact
+        // steps at once: no other body, obstacle or the floor is within
+        // its reach, so each one's contact forces would be zero.
+        let alone = own && !near && clear_of_the_floor(body, &reach);
+        // A body at rest does not move: it only needs its contacts found.
+        let fine = (own || near) && !down && !alone;
+        let plan = if fine {
+            OperatorStep::Fine
+        } else if alone {
+            OperatorStep::Alone
+        } else {
+            OperatorStep::Coarse
+        };
+        (fine, fine || down, plan)
+    }
+}
+
+/// Whether none of a body's head and hip can reach the floor within its
+/// reaches (MODEL.md §3.4: only a falling body has floor contacts, and the
+/// feet stand on it by construction).
+fn clear_of_the_floor(body: &ContactBody, reach_m: &[f64; 3]) -> bool {
+    [ParticleKind::Head, ParticleKind::Hip].iter().all(|kind| {
+        let k = kind.index();
+        body.position_m[k].z - body.radius_m[k] > reach_m[k]
+    })
+}
