@@ -2,6 +2,7 @@
 
 mod bench_case;
 mod comparison;
+mod speed_up;
 
 use std::sync::Arc;
 use std::time::Instant;
@@ -12,6 +13,7 @@ use quakesway_sim::scenario::{ResolvedScenario, Scenario};
 
 use bench_case::BenchCase;
 use comparison::Comparison;
+use speed_up::SpeedUp;
 
 /// Arguments of `quakesway bench`.
 #[derive(Debug, clap::Args)]
@@ -31,7 +33,7 @@ pub struct BenchArgs {
     /// Which benchmark.
     #[arg(long, value_enum, default_value_t = Case::All)]
     pub case: Case,
-    /// Threads to advance operators on (from 256 operators on, MODEL.md §6).
+    /// Threads to advance operators on (from 64 operators on, MODEL.md §6).
     #[arg(long, default_value_t = 1)]
     pub threads: usize,
     /// Time the fixed step only (`coarse_dt_secs: None`), not step control.
@@ -41,6 +43,11 @@ pub struct BenchArgs {
     /// print the speed ratio and how far the results differ.
     #[arg(long)]
     pub compare_fixed: bool,
+    /// Also time the same work on one thread, run for run in turn with
+    /// `--threads`, and print the speed-up: both then meet the same
+    /// minutes of a shared machine.
+    #[arg(long, conflicts_with = "compare_fixed")]
+    pub compare_one_thread: bool,
 }
 
 /// The benchmark cases.
@@ -68,12 +75,10 @@ struct Timing {
 /// `quakesway bench`.
 pub fn run(args: &BenchArgs) -> anyhow::Result<()> {
     let threads = args.threads.max(1);
-    let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(threads)
-        .thread_name(|i| format!("quakesway-bench-{i}"))
-        .build()
-        .context("cannot start the benchmark threads")?;
-    let pool = Arc::new(pool);
+    if args.compare_one_thread && threads == 1 {
+        anyhow::bail!("--compare-one-thread compares --threads with one thread: give --threads 2 or more");
+    }
+    let pool = bench_pool(threads)?;
     let coarse = (!args.fixed).then_some(Scenario::RECOMMENDED_COARSE_DT_SECS);
     println!(
         "{:16} {:>9} {:>7} {:>10} {:>4} {:>8} {:>8} {:>10} {:>12} {:>9} {:>8} {:>5}",
@@ -92,6 +97,14 @@ pub fn run(args: &BenchArgs) -> anyhow::Result<()> {
     );
     for bench in BenchCase::all(args.case, &args.operators, args.secs)? {
         let scenario = Arc::new(bench.resolve(coarse)?);
+        if args.compare_one_thread {
+            let one = bench_pool(1)?;
+            let ([alone, timed], ratios) = time_in_turn(&scenario, [&one, &pool], args.operator_steps)?;
+            report(&bench, 1, coarse, &alone);
+            report(&bench, threads, coarse, &timed);
+            println!("  {threads} threads vs 1: {}", SpeedUp::of(&alone, &timed, ratios));
+            continue;
+        }
         let timed = time(&scenario, &pool, args.operator_steps)?;
         report(&bench, threads, coarse, &timed);
         if args.compare_fixed {
@@ -106,6 +119,16 @@ pub fn run(args: &BenchArgs) -> anyhow::Result<()> {
     Ok(())
 }
 
+/// A pool of `threads` named threads for the runs.
+fn bench_pool(threads: usize) -> anyhow::Result<Arc<rayon::ThreadPool>> {
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(threads)
+        .thread_name(|i| format!("quakesway-bench-{i}"))
+        .build()
+        .context("cannot start the benchmark threads")?;
+    Ok(Arc::new(pool))
+}
+
 /// Runs `scenario` until the work, counted at the fixed step's rate, reaches
 /// `operator_steps`, and times it.
 fn time(
@@ -113,6 +136,18 @@ fn time(
     pool: &Arc<rayon::ThreadPool>,
     operator_steps: u64,
 ) -> anyhow::Result<Timing> {
+    let ([timing], _) = time_in_turn(scenario, [pool], operator_steps)?;
+    Ok(timing)
+}
+
+/// [`time`] on each of `pools`, one run on each in turn, so that all of
+/// them meet the same minutes of the machine; with each turn's wall time
+/// on the first pool over that on each of the others.
+fn time_in_turn<const N: usize>(
+    scenario: &Arc<ResolvedScenario>,
+    pools: [&Arc<rayon::ThreadPool>; N],
+    operator_steps: u64,
+) -> anyhow::Result<([Timing; N], Vec<[f64; N]>)> {
     let n = scenario.operators.len().max(1) as u64;
     let steps = (scenario.duration_secs / scenario.scenario.dt_secs).round().max(1.0) as u64;
     let runs = operator_steps.div_ceil(n * steps).max(1);
@@ -122,22 +157,32 @@ fn time(
     // instructions of a standing operator's single run), so it is computed
     // before the clock starts.
     scenario.jma_intensity();
-    let mut wall_secs = 0.0;
-    let mut summary = None;
+    let mut wall_secs = [0.0; N];
+    let mut summaries = [const { None }; N];
+    let mut ratios = Vec::with_capacity(runs as usize);
     for _ in 0..runs {
-        let mut sim = Simulation::new(scenario.clone())?;
-        sim.set_thread_pool(pool.clone());
-        let started = Instant::now();
-        let s = sim.run(&mut NullSink, u64::MAX, |_| true);
-        wall_secs += started.elapsed().as_secs_f64();
-        summary = Some(s);
+        let mut turn = [0.0; N];
+        for (k, pool) in pools.iter().enumerate() {
+            let mut sim = Simulation::new(scenario.clone())?;
+            sim.set_thread_pool(Arc::clone(pool));
+            let started = Instant::now();
+            let s = sim.run(&mut NullSink, u64::MAX, |_| true);
+            turn[k] = started.elapsed().as_secs_f64();
+            wall_secs[k] += turn[k];
+            summaries[k] = Some(s);
+        }
+        ratios.push(turn.map(|t| turn[0] / t));
     }
-    let summary = summary.context("no run was timed")?;
-    Ok(Timing {
-        runs,
-        wall_secs,
-        summary,
-    })
+    let mut timings = Vec::with_capacity(N);
+    for (wall_secs, summary) in wall_secs.into_iter().zip(summaries) {
+        timings.push(Timing {
+            runs,
+            wall_secs,
+            summary: summary.context("no run was timed")?,
+        });
+    }
+    let timings = timings.try_into().ok().context("a timing per pool")?;
+    Ok((timings, ratios))
 }
 
 fn report(bench: &BenchCase, threads: usize, coarse: Option<f64>, t: &Timing) {
@@ -162,4 +207,26 @@ fn report(bench: &BenchCase, threads: usize, coarse: Option<f64>, t: &Timing) {
         fixed_rate_steps / t.wall_secs / 1e6,
         1e9 * t.wall_secs / (runs * s.operator_steps.max(1) as f64),
     );
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use quakesway_sim::scenario::bench_workloads::crowd;
+
+    /// Runs taken in turn on a 1- and a 2-thread pool do the same work and
+    /// get the same results: the speed-up compares like with like.
+    #[test]
+    fn runs_in_turn_on_one_and_two_threads_give_the_same_summaries() {
+        let mut scenario = crowd(Simulation::PARALLEL_MIN_OPERATORS, 2_000);
+        scenario.coarse_dt_secs = Some(Scenario::RECOMMENDED_COARSE_DT_SECS);
+        let scenario = Arc::new(ResolvedScenario::resolve(scenario, std::path::Path::new("bench.ron")).unwrap());
+        let (one, two) = (bench_pool(1).unwrap(), bench_pool(2).unwrap());
+        let work = 2 * 2_000 * Simulation::PARALLEL_MIN_OPERATORS as u64;
+        let ([a, b], turns) = time_in_turn(&scenario, [&one, &two], work).unwrap();
+        assert_eq!((a.runs, b.runs, turns.len()), (2, 2, 2));
+        assert!(turns.iter().all(|[first, r]| *first == 1.0 && *r > 0.0));
+        let json = |t: &Timing| serde_json::to_string(&t.summary).unwrap();
+        assert_eq!(json(&a), json(&b));
+    }
 }

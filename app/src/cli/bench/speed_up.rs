@@ -1,0 +1,50 @@
+use std::fmt;
+
+use super::Timing;
+
+/// How much faster one timing ran than another of the same work, taken in
+/// turn (`bench --compare-one-thread`): over all the runs, and run for run.
+pub(super) struct SpeedUp {
+    whole: f64,
+    /// Each turn's ratio, sorted.
+    turns: Vec<f64>,
+}
+
+impl SpeedUp {
+    /// `faster` against `slower`, with each turn's `[1, ratio]` of
+    /// slower's wall time over faster's.
+    pub(super) fn of(slower: &Timing, faster: &Timing, turns: Vec<[f64; 2]>) -> Self {
+        let mut turns: Vec<f64> = turns.into_iter().map(|[_, r]| r).collect();
+        turns.sort_by(f64::total_cmp);
+        Self {
+            whole: slower.wall_secs / faster.wall_secs,
+            turns,
+        }
+    }
+
+    /// The middle turn's ratio (the mean of the two middle ones for an even count).
+    fn median(&self) -> f64 {
+        let n = self.turns.len();
+        match n {
+            0 => f64::NAN,
+            _ if n % 2 == 1 => self.turns[n / 2],
+            _ => 0.5 * (self.turns[n / 2 - 1] + self.turns[n / 2]),
+        }
+    }
+}
+
+impl fmt::Display for SpeedUp {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let (first, last) = (self.turns.first(), self.turns.last());
+        write!(
+            f,
+            "{:.2}x faster over {} turn{}; run for run, median {:.2}x, from {:.2}x to {:.2}x",
+            self.whole,
+            self.turns.len(),
+            if self.turns.len() == 1 { "" } else { "s" },
+            self.median(),
+            first.copied().unwrap_or(f64::NAN),
+            last.copied().unwrap_or(f64::NAN),
+        )
+    }
+}
