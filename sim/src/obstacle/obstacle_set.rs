@@ -17,16 +17,25 @@ pub struct ObstacleSet {
     boxes: Vec<ObstacleBox>,
     colliders: ColliderSet,
     handles: Vec<ColliderHandle>,
+    /// Each obstacle's bounding box, in index order.
+    bounds: Vec<Aabb>,
     broad_phase: BroadPhaseBvh,
     bodies: RigidBodySet,
 }
 
 impl ObstacleSet {
+    /// How far beyond its radius a sphere must be from an obstacle's bounding
+    /// box for [`Self::sphere_contact`] to answer without parry, m: far above
+    /// the rounding of coordinates of a room (1e-15 m), far below any
+    /// distance that matters.
+    const BOUNDS_SLACK_M: f64 = 1e-9;
+
     /// Builds the colliders for `boxes`.
     pub fn new(boxes: Vec<ObstacleBox>) -> Self {
         let mut colliders = ColliderSet::new();
         let mut broad_phase = BroadPhaseBvh::new();
         let params = IntegrationParameters::default();
+        let mut bounds = Vec::with_capacity(boxes.len());
         let handles: Vec<_> = boxes
             .iter()
             .enumerate()
@@ -37,6 +46,7 @@ impl ObstacleSet {
                     .user_data(index as u128)
                     .build();
                 let aabb = collider.compute_aabb();
+                bounds.push(aabb);
                 let handle = colliders.insert(collider);
                 broad_phase.set_aabb(&params, handle, aabb);
                 handle
@@ -46,6 +56,7 @@ impl ObstacleSet {
             boxes,
             colliders,
             handles,
+            bounds,
             broad_phase,
             bodies: RigidBodySet::new(),
         }
@@ -86,6 +97,16 @@ impl ObstacleSet {
     /// The contact of a sphere with obstacle `index`, if it touches
     /// (overlap > 0), from parry's contact query.
     pub fn sphere_contact(&self, index: usize, centre_m: DVec3, radius_m: f64) -> Option<SurfaceContact> {
+        // Most spheres asked about are near an obstacle, not in it (the
+        // neighbour lists' skin, step control's reach): one clear of the
+        // bounding box by more than rounding is clear of the box, and
+        // parry's query (some 800 instructions) would say so too.
+        let bounds = self.bounds.get(index)?;
+        let outside = (bounds.mins - centre_m).max(centre_m - bounds.maxs).max(DVec3::ZERO);
+        let clear_m = radius_m + Self::BOUNDS_SLACK_M;
+        if outside.length_squared() > clear_m * clear_m {
+            return None;
+        }
         let collider = self.colliders.get(*self.handles.get(index)?)?;
         let ball = Ball::new(radius_m);
         let ball_pose = Pose::from_translation(centre_m);
