@@ -33,7 +33,7 @@ pub struct BenchArgs {
     /// Which benchmark.
     #[arg(long, value_enum, default_value_t = Case::All)]
     pub case: Case,
-    /// Threads to advance operators on (from 64 operators on, MODEL.md §6).
+    /// Threads to advance operators on (in parallel from 64 operators on).
     #[arg(long, default_value_t = 1)]
     pub threads: usize,
     /// Time the fixed step only (`coarse_dt_secs: None`), not step control.
