@@ -2,7 +2,7 @@ use glam::DVec3;
 use rayon::prelude::*;
 
 use super::touch::Touch;
-use super::{ContactBody, ContactKey, ContactLaw, ContactParams, NeighbourLists, ParticleId, Posture};
+use super::{ContactBody, ContactKey, ContactLaw, ContactParams, NeighbourLists, ParticleId, Posture, SearchStep};
 use crate::obstacle::ObstacleSet;
 use crate::operator::ParticleKind;
 
@@ -25,7 +25,18 @@ pub(super) struct ContactSearch<'a> {
     pub(super) obstacles: &'a ObstacleSet,
 }
 
-impl ContactSearch<'_> {
+impl<'a> ContactSearch<'a> {
+    /// The search of `step` in `lists`, with the contact law of `params`.
+    pub(super) fn of(lists: &'a NeighbourLists, params: &'a ContactParams, step: &SearchStep<'a>) -> Self {
+        Self {
+            lists,
+            params,
+            bodies: step.bodies,
+            participants: step.participants,
+            obstacles: step.obstacles,
+        }
+    }
+
     /// Operators per block when they are searched in parallel.
     pub(super) const BLOCK_OPERATORS: usize = 32;
 

@@ -162,13 +162,7 @@ impl ContactSet {
             self.lists.refresh(step.bodies, step.obstacles, limit_m, parallel);
         }
         loop {
-            let search = ContactSearch {
-                lists: &self.lists,
-                params: &self.params,
-                bodies: step.bodies,
-                participants: step.participants,
-                obstacles: step.obstacles,
-            };
+            let search = ContactSearch::of(&self.lists, &self.params, step);
             let (touches, blocks) = (&mut self.touches, &mut self.blocks);
             let (stale, result) = if parallel {
                 rayon::join(|| search.all_in_parallel(blocks, touches, check), || also(search.lists))
@@ -210,13 +204,7 @@ impl ContactSet {
         // Checked before, not beside, the search: `per_block` may act on
         // what the lists say, so they must be right the first time.
         self.lists.refresh(step.bodies, step.obstacles, limit_m, true);
-        let search = ContactSearch {
-            lists: &self.lists,
-            params: &self.params,
-            bodies: step.bodies,
-            participants: step.participants,
-            obstacles: step.obstacles,
-        };
+        let search = ContactSearch::of(&self.lists, &self.params, step);
         let count = step.bodies.len().div_ceil(Self::BLOCK_OPERATORS);
         self.blocks.resize_with(count, Vec::new);
         self.blocks[..count]

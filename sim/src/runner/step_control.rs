@@ -3,7 +3,7 @@ use rayon::prelude::*;
 use super::SimOperator;
 use super::operator_step::OperatorStep;
 use super::window_choice::WindowChoice;
-use crate::contact::{ContactBody, Posture};
+use crate::contact::{ContactBody, NeighbourLists, Posture};
 
 /// Step control (docs/step-control.md): time is cut into windows of one
 /// coarse step. At the start of each window, an operator that could touch
@@ -135,9 +135,15 @@ impl StepControl {
     }
 
     /// Chooses, at the start of a window, which operators take the contact
-    /// step through it, as `choice` has it; `parallel` on the current rayon
-    /// pool.
-    pub(crate) fn choose(&mut self, operators: &[SimOperator], choice: &WindowChoice, parallel: bool) {
+    /// step through it, as `choice` has it with `lists`; `parallel` on the
+    /// current rayon pool.
+    pub(crate) fn choose(
+        &mut self,
+        operators: &[SimOperator],
+        choice: &WindowChoice,
+        lists: &NeighbourLists,
+        parallel: bool,
+    ) {
         if parallel {
             let outputs = self
                 .fine
@@ -148,7 +154,9 @@ impl StepControl {
                 .par_iter()
                 .zip(outputs)
                 .enumerate()
-                .for_each(|(i, (op, ((fine, participant), plan)))| (*fine, *participant, *plan) = choice.of(i, op));
+                .for_each(|(i, (op, ((fine, participant), plan)))| {
+                    (*fine, *participant, *plan) = choice.of(lists, i, op)
+                });
         } else {
             let outputs = self
                 .fine
@@ -159,7 +167,9 @@ impl StepControl {
                 .iter()
                 .zip(outputs)
                 .enumerate()
-                .for_each(|(i, (op, ((fine, participant), plan)))| (*fine, *participant, *plan) = choice.of(i, op));
+                .for_each(|(i, (op, ((fine, participant), plan)))| {
+                    (*fine, *participant, *plan) = choice.of(lists, i, op)
+                });
         }
         self.chosen();
     }

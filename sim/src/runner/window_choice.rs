@@ -6,28 +6,53 @@ use crate::obstacle::ObstacleSet;
 use crate::operator::{OperatorMode, ParticleKind};
 
 /// What step control weighs at the start of a window (docs/step-control.md):
-/// the bodies, the neighbour lists and the obstacles as they are, and the
-/// window. Each operator's choice reads these and its own state only, so
-/// it is the same on any thread.
+/// the bodies and the obstacles as they are, and the window; with the
+/// neighbour lists, each operator's choice reads these and its own state
+/// only, so it is the same on any thread.
 pub(crate) struct WindowChoice<'a> {
-    pub(crate) bodies: &'a [ContactBody],
-    /// Made since no particle moved more than `skin/2 − most_reach_m`.
-    pub(crate) lists: &'a NeighbourLists,
-    pub(crate) obstacles: &'a ObstacleSet,
-    pub(crate) time_secs: f64,
-    pub(crate) window_secs: f64,
+    bodies: &'a [ContactBody],
+    obstacles: &'a ObstacleSet,
+    time_secs: f64,
+    window_secs: f64,
     /// [`StepControl::most_reach_m`].
-    pub(crate) most_reach_m: f64,
-    pub(crate) walk_trigger_secs: Option<f64>,
+    most_reach_m: f64,
+    walk_trigger_secs: Option<f64>,
 }
 
-impl WindowChoice<'_> {
+impl<'a> WindowChoice<'a> {
+    /// The choice at `time_secs` of a window of `window_secs`, for bodies
+    /// whose fastest particles' squared speeds are `fastest_m2_s2`
+    /// ([`StepControl::most_reach_m`]), with walking set off at
+    /// `walk_trigger_secs`.
+    pub(crate) fn new(
+        bodies: &'a [ContactBody],
+        obstacles: &'a ObstacleSet,
+        fastest_m2_s2: impl Iterator<Item = Option<f64>>,
+        (time_secs, window_secs): (f64, f64),
+        walk_trigger_secs: Option<f64>,
+    ) -> Self {
+        Self {
+            bodies,
+            obstacles,
+            time_secs,
+            window_secs,
+            most_reach_m: StepControl::most_reach_m(fastest_m2_s2, window_secs),
+            walk_trigger_secs,
+        }
+    }
+
+    /// The farthest any particle can reach through the window, m.
+    pub(crate) fn most_reach_m(&self) -> f64 {
+        self.most_reach_m
+    }
+
     /// Whether operator `i` takes the contact step, whether its contacts
-    /// are looked for inside the window, and how it advances.
+    /// are looked for inside the window, and how it advances, from `lists`
+    /// made since no particle moved more than `skin/2 − most_reach_m`.
     #[inline]
-    pub(crate) fn of(&self, i: usize, op: &SimOperator) -> (bool, bool, OperatorStep) {
+    pub(crate) fn of(&self, lists: &NeighbourLists, i: usize, op: &SimOperator) -> (bool, bool, OperatorStep) {
         let (bodies, h) = (self.bodies, self.window_secs);
-        let everyone_near = !StepControl::lists_cover(self.most_reach_m, self.lists.skin_m());
+        let everyone_near = !StepControl::lists_cover(self.most_reach_m, lists.skin_m());
         let body = &bodies[i];
         let down = op.state.mode == OperatorMode::Down;
         let own = match op.state.mode {
@@ -39,7 +64,7 @@ impl WindowChoice<'_> {
         // A body at rest takes no step, however near the others are.
         let near = !down
             && (everyone_near
-                || self.lists.is_near(i, bodies, self.obstacles, &reach, |j, k| {
+                || lists.is_near(i, bodies, self.obstacles, &reach, |j, k| {
                     StepControl::reach_m(&bodies[j], k, h)
                 }));
         // An operator at the contact step for an event of its own, that

@@ -29,7 +29,10 @@ impl Simulation {
         let walk_trigger_secs = self.scenario.walk_trigger_secs;
         let (contacts, forces, control) = (&mut self.contacts, &mut self.forces, &mut self.control);
         let (operators, bodies, obstacles) = (&self.operators, &self.bodies, &*self.obstacles);
-        let advanced = &self.advanced;
+        let choice = choosing.then(|| {
+            let fastest = self.advanced.iter().map(|a| a.fastest_m2_s2);
+            WindowChoice::new(bodies, obstacles, fastest, (time_secs, window_secs), walk_trigger_secs)
+        });
         let mut search = || {
             let step = |participants| SearchStep {
                 bodies,
@@ -38,21 +41,12 @@ impl Simulation {
                 time_secs,
                 dt_secs: dt,
             };
-            if choosing {
+            if let Some(choice) = &choice {
                 // The steps are chosen beside the contact search, from lists
                 // that cover every particle's reach through the window.
-                let most_reach_m = StepControl::most_reach_m(advanced.iter().map(|a| a.fastest_m2_s2), window_secs);
-                contacts.step_with(&step(None), forces, list_margin_m(most_reach_m), parallel, |lists| {
-                    let choice = WindowChoice {
-                        bodies,
-                        lists,
-                        obstacles,
-                        time_secs,
-                        window_secs,
-                        most_reach_m,
-                        walk_trigger_secs,
-                    };
-                    control.choose(operators, &choice, parallel);
+                let margin_m = list_margin_m(choice.most_reach_m());
+                contacts.step_with(&step(None), forces, margin_m, parallel, |lists| {
+                    control.choose(operators, choice, lists, parallel);
                 });
             } else {
                 // Inside a window only the operators at the contact step can touch.
@@ -96,10 +90,11 @@ impl Simulation {
             time_secs,
             dt_secs: self.scenario.scenario.dt_secs,
         };
-        let most_reach_m = StepControl::most_reach_m(self.advanced.iter().map(|a| a.fastest_m2_s2), window_secs);
-        let (contacts, forces, control) = (&mut self.contacts, &mut self.forces, &mut self.control);
         let (bodies, obstacles) = (&self.bodies, &*self.obstacles);
+        let fastest = self.advanced.iter().map(|a| a.fastest_m2_s2);
         let walk_trigger_secs = self.scenario.walk_trigger_secs;
+        let choice = WindowChoice::new(bodies, obstacles, fastest, (time_secs, window_secs), walk_trigger_secs);
+        let (contacts, forces, control) = (&mut self.contacts, &mut self.forces, &mut self.control);
         let work = self
             .operators
             .par_chunks_mut(BLOCK)
@@ -108,18 +103,9 @@ impl Simulation {
             .zip(control.choices_in_blocks(BLOCK));
         let zero = [DVec3::ZERO; 3];
         let per_block = |block: usize, (((ops, advanced), next), ((fine, part), plan)): FusedBlock<'_>, lists: &_| {
-            let choice = WindowChoice {
-                bodies,
-                lists,
-                obstacles,
-                time_secs,
-                window_secs,
-                most_reach_m,
-                walk_trigger_secs,
-            };
             for (k, op) in ops.iter_mut().enumerate() {
                 let i = block * BLOCK + k;
-                (fine[k], part[k], plan[k]) = choice.of(i, op);
+                (fine[k], part[k], plan[k]) = choice.of(lists, i, op);
                 match plan[k] {
                     // Nothing is in reach: no contact force, no floor touch.
                     OperatorStep::Coarse | OperatorStep::Alone => {
@@ -132,7 +118,8 @@ impl Simulation {
                 }
             }
         };
-        let run = || contacts.step_in_blocks(&step, forces, list_margin_m(most_reach_m), work, per_block);
+        let margin_m = list_margin_m(choice.most_reach_m());
+        let run = || contacts.step_in_blocks(&step, forces, margin_m, work, per_block);
         match &self.pool {
             Some(pool) => pool.install(run),
             None => run(),
