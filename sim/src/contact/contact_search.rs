@@ -68,32 +68,50 @@ impl<'a> ContactSearch<'a> {
     }
 
     /// [`Self::all`] on the current rayon pool, each block of operators
-    /// into its own buffer of `blocks`. With `stale_limit_m`, each block
-    /// also checks whether one of its operators' particles has moved more
-    /// than that since the lists were made, and the answer is whether any
-    /// has: then the contacts found may be incomplete.
-    pub(super) fn all_in_parallel(
+    /// into its own buffer of `blocks`, one block per task. With
+    /// `stale_limit_m`, each block also checks whether one of its
+    /// operators' particles has moved more than that since the lists were
+    /// made, and the answer is whether any has: then the contacts found may
+    /// be incomplete. `work` yields one item per block, in block order, and
+    /// `per_block(block, item, lists)` runs on it in the same task, after
+    /// the block's search.
+    pub(super) fn all_in_parallel<B: Send>(
         &self,
         blocks: &mut Vec<Vec<Touch>>,
         touches: &mut Vec<Touch>,
         stale_limit_m: Option<f64>,
+        work: impl IndexedParallelIterator<Item = B>,
+        per_block: impl Fn(usize, B, &NeighbourLists) + Sync,
     ) -> bool {
-        let n = self.bodies.len();
-        let count = n.div_ceil(Self::BLOCK_OPERATORS);
+        let count = self.block_count();
         blocks.resize_with(count, Vec::new);
         let stale = blocks[..count]
             .par_iter_mut()
+            .zip(work)
             .enumerate()
-            .map(|(block, out)| self.block(block, out, stale_limit_m))
+            // A block at a time: a block's work may be a whole window of its
+            // operators, inside a window those searched stand together in a
+            // few blocks, and the pass ends when the slowest block does.
+            .with_max_len(1)
+            .map(|(block, (out, item))| {
+                let stale = self.block(block, out, stale_limit_m);
+                per_block(block, item, self.lists);
+                stale
+            })
             .reduce(|| false, |a, b| a || b);
         Self::gather(&blocks[..count], touches);
         stale
     }
 
+    /// How many blocks of [`Self::BLOCK_OPERATORS`] the operators make.
+    pub(super) fn block_count(&self) -> usize {
+        self.bodies.len().div_ceil(Self::BLOCK_OPERATORS)
+    }
+
     /// The contacts of the operators of block `block` into `out`, and, with
     /// `stale_limit_m`, whether one of their particles has moved more than
     /// that since the lists were made.
-    pub(super) fn block(&self, block: usize, out: &mut Vec<Touch>, stale_limit_m: Option<f64>) -> bool {
+    fn block(&self, block: usize, out: &mut Vec<Touch>, stale_limit_m: Option<f64>) -> bool {
         out.clear();
         let start = block * Self::BLOCK_OPERATORS;
         let mut stale = false;
@@ -105,7 +123,7 @@ impl<'a> ContactSearch<'a> {
     }
 
     /// The contacts of `blocks`, in key order, in `touches`.
-    pub(super) fn gather(blocks: &[Vec<Touch>], touches: &mut Vec<Touch>) {
+    fn gather(blocks: &[Vec<Touch>], touches: &mut Vec<Touch>) {
         touches.clear();
         for found in blocks {
             touches.extend_from_slice(found);

@@ -165,7 +165,9 @@ impl ContactSet {
             let search = ContactSearch::of(&self.lists, &self.params, step);
             let (touches, blocks) = (&mut self.touches, &mut self.blocks);
             let (stale, result) = if parallel {
-                rayon::join(|| search.all_in_parallel(blocks, touches, check), || also(search.lists))
+                let nothing = rayon::iter::repeat_n((), search.block_count());
+                let search_all = || search.all_in_parallel(blocks, touches, check, nothing, |_, (), _| ());
+                rayon::join(search_all, || also(search.lists))
             } else {
                 search.all(touches);
                 (false, also(search.lists))
@@ -205,20 +207,7 @@ impl ContactSet {
         // what the lists say, so they must be right the first time.
         self.lists.refresh(step.bodies, step.obstacles, limit_m, true);
         let search = ContactSearch::of(&self.lists, &self.params, step);
-        let count = step.bodies.len().div_ceil(Self::BLOCK_OPERATORS);
-        self.blocks.resize_with(count, Vec::new);
-        self.blocks[..count]
-            .par_iter_mut()
-            .zip(work)
-            .enumerate()
-            // A block at a time: a block's work may be a whole window of
-            // its operators, and the pass ends when the slowest block does.
-            .with_max_len(1)
-            .for_each(|(block, (found, item))| {
-                search.block(block, found, None);
-                per_block(block, item, search.lists);
-            });
-        ContactSearch::gather(&self.blocks[..count], &mut self.touches);
+        search.all_in_parallel(&mut self.blocks, &mut self.touches, None, work, per_block);
         self.resolve(step.time_secs, step.dt_secs, out);
     }
 
