@@ -315,6 +315,8 @@ impl Simulation {
         let (forces, touches) = (&self.forces.applied_n, &self.floor_touches);
         let mut advance_all = || advance.all(operators, advanced, bodies, plan, forces, touches, parallel, fine_only);
         match &self.pool {
+            // After a fused search with nobody at the contact step, all are done.
+            _ if fine_only && advancing == 0 => {}
             Some(pool) if parallel => pool.install(advance_all),
             _ => advance_all(),
         }
