@@ -1,7 +1,7 @@
 use super::SimOperator;
 use super::operator_step::OperatorStep;
 use super::step_control::StepControl;
-use crate::contact::{ContactBody, NeighbourLists};
+use crate::contact::{ContactBody, ContactSet, NeighbourLists};
 use crate::obstacle::ObstacleSet;
 use crate::operator::{OperatorMode, ParticleKind};
 
@@ -41,9 +41,15 @@ impl<'a> WindowChoice<'a> {
         }
     }
 
-    /// The farthest any particle can reach through the window, m.
-    pub(crate) fn most_reach_m(&self) -> f64 {
-        self.most_reach_m
+    /// How much fresher than `skin/2` the neighbour lists must be for the
+    /// reaches through the window, m: none when the lists cannot cover them,
+    /// and every operator counts as near instead ([`StepControl::lists_cover`]).
+    pub(crate) fn list_margin_m(&self) -> f64 {
+        if StepControl::lists_cover(self.most_reach_m, ContactSet::SKIN_M) {
+            self.most_reach_m
+        } else {
+            0.0
+        }
     }
 
     /// Whether operator `i` takes the contact step, whether its contacts

@@ -8,7 +8,6 @@ use crate::runner::advanced::Advanced;
 use crate::runner::operator_advance::OperatorAdvance;
 use crate::runner::operator_step::OperatorStep;
 use crate::runner::sim_operator::StepContext;
-use crate::runner::step_control::StepControl;
 use crate::runner::window_choice::WindowChoice;
 
 /// The contact search of a step and, at a window start, the choice of each
@@ -44,7 +43,7 @@ impl Simulation {
             if let Some(choice) = &choice {
                 // The steps are chosen beside the contact search, from lists
                 // that cover every particle's reach through the window.
-                let margin_m = list_margin_m(choice.most_reach_m());
+                let margin_m = choice.list_margin_m();
                 contacts.step_with(&step(None), forces, margin_m, parallel, |lists| {
                     control.choose(operators, choice, lists, parallel);
                 });
@@ -55,7 +54,8 @@ impl Simulation {
             }
         };
         match &self.pool {
-            Some(pool) if parallel || search_parallel => pool.install(search),
+            // `search_parallel` only ever narrows `parallel`.
+            Some(pool) if parallel => pool.install(search),
             _ => search(),
         }
     }
@@ -118,7 +118,7 @@ impl Simulation {
                 }
             }
         };
-        let margin_m = list_margin_m(choice.most_reach_m());
+        let margin_m = choice.list_margin_m();
         let run = || contacts.step_in_blocks(&step, forces, margin_m, work, per_block);
         match &self.pool {
             Some(pool) => pool.install(run),
@@ -136,14 +136,3 @@ type FusedBlock<'a> = (
     ((&'a mut [SimOperator], &'a mut [Advanced]), &'a mut [ContactBody]),
     ((&'a mut [bool], &'a mut [bool]), &'a mut [OperatorStep]),
 );
-
-/// How far beyond `skin/2` the neighbour lists must be fresh for reaches up
-/// to `most_reach_m`, m: none when the lists cannot cover them, and every
-/// operator counts as near instead ([`StepControl::lists_cover`]).
-fn list_margin_m(most_reach_m: f64) -> f64 {
-    if StepControl::lists_cover(most_reach_m, ContactSet::SKIN_M) {
-        most_reach_m
-    } else {
-        0.0
-    }
-}
