@@ -39,8 +39,9 @@ pub struct BenchArgs {
     /// Time the fixed step only (`coarse_dt_secs: None`), not step control.
     #[arg(long, conflicts_with = "compare_fixed")]
     pub fixed: bool,
-    /// Also time the same work at the fixed step, in the same process, and
-    /// print the speed ratio and how far the results differ.
+    /// Also time the same work at the fixed step, in the same process, run
+    /// for run in turn with step control, and print the speed ratio and how
+    /// far the results differ.
     #[arg(long)]
     pub compare_fixed: bool,
     /// Also time the same work on one thread, run for run in turn with
@@ -69,7 +70,29 @@ pub enum Case {
 struct Timing {
     runs: u64,
     wall_secs: f64,
+    /// Each run's wall time, s, sorted: on a shared machine a stalled run
+    /// drags the total, and the median shows what a run takes.
+    run_secs: Vec<f64>,
     summary: Summary,
+}
+
+impl Timing {
+    /// The middle run's wall time, s (the mean of the two middle ones for
+    /// an even count).
+    fn median_secs(&self) -> f64 {
+        median(&self.run_secs)
+    }
+}
+
+/// The middle of `sorted` (the mean of the two middle ones for an even
+/// count), NaN for none.
+fn median(sorted: &[f64]) -> f64 {
+    let n = sorted.len();
+    match n {
+        0 => f64::NAN,
+        _ if n % 2 == 1 => sorted[n / 2],
+        _ => 0.5 * (sorted[n / 2 - 1] + sorted[n / 2]),
+    }
 }
 
 /// `quakesway bench`.
@@ -81,7 +104,7 @@ pub fn run(args: &BenchArgs) -> anyhow::Result<()> {
     let pool = bench_pool(threads)?;
     let coarse = (!args.fixed).then_some(Scenario::RECOMMENDED_COARSE_DT_SECS);
     println!(
-        "{:16} {:>9} {:>7} {:>10} {:>4} {:>8} {:>8} {:>10} {:>12} {:>9} {:>8} {:>5}",
+        "{:16} {:>9} {:>7} {:>10} {:>4} {:>8} {:>8} {:>10} {:>10} {:>12} {:>9} {:>8} {:>5}",
         "case",
         "operators",
         "threads",
@@ -90,6 +113,7 @@ pub fn run(args: &BenchArgs) -> anyhow::Result<()> {
         "sim_s",
         "wall_s",
         "x_realtime",
+        "median_x",
         "Mop_steps/s",
         "ns/step",
         "contacts",
@@ -99,21 +123,23 @@ pub fn run(args: &BenchArgs) -> anyhow::Result<()> {
         let scenario = Arc::new(bench.resolve(coarse)?);
         if args.compare_one_thread {
             let one = bench_pool(1)?;
-            let ([alone, timed], ratios) = time_in_turn(&scenario, [&one, &pool], args.operator_steps)?;
+            let ([alone, timed], ratios) = time_in_turn([(&scenario, &one), (&scenario, &pool)], args.operator_steps)?;
             report(&bench, 1, coarse, &alone);
             report(&bench, threads, coarse, &timed);
             println!("  {threads} threads vs 1: {}", SpeedUp::of(&alone, &timed, ratios));
-            continue;
-        }
-        let timed = time(&scenario, &pool, args.operator_steps)?;
-        report(&bench, threads, coarse, &timed);
-        if args.compare_fixed {
+        } else if args.compare_fixed {
+            // Run for run in turn, as `--compare-one-thread`: a noisy minute
+            // then slows both alike instead of whichever ran in it.
             let fixed_scenario = Arc::new(bench.resolve(None)?);
-            let fixed = time(&fixed_scenario, &pool, args.operator_steps)?;
+            let work = [(&fixed_scenario, &pool), (&scenario, &pool)];
+            let ([fixed, timed], ratios) = time_in_turn(work, args.operator_steps)?;
+            report(&bench, threads, coarse, &timed);
             report(&bench, threads, None, &fixed);
-            let speedup = (fixed.wall_secs / fixed.runs as f64) / (timed.wall_secs / timed.runs as f64);
             let c = Comparison::of(&fixed.summary, &timed.summary);
-            println!("  step control vs fixed: {speedup:.2}x faster; {c}");
+            println!("  step control vs fixed: {}; {c}", SpeedUp::of(&fixed, &timed, ratios));
+        } else {
+            let ([timed], _) = time_in_turn([(&scenario, &pool)], args.operator_steps)?;
+            report(&bench, threads, coarse, &timed);
         }
     }
     Ok(())
@@ -129,25 +155,28 @@ fn bench_pool(threads: usize) -> anyhow::Result<Arc<rayon::ThreadPool>> {
     Ok(Arc::new(pool))
 }
 
-/// Runs `scenario` until the work, counted at the fixed step's rate, reaches
-/// `operator_steps`, and times it.
-fn time(
-    scenario: &Arc<ResolvedScenario>,
-    pool: &Arc<rayon::ThreadPool>,
-    operator_steps: u64,
-) -> anyhow::Result<Timing> {
-    let ([timing], _) = time_in_turn(scenario, [pool], operator_steps)?;
-    Ok(timing)
-}
-
-/// [`time`] on each of `pools`, one run on each in turn, so that all of
-/// them meet the same minutes of the machine; with each turn's wall time
-/// on the first pool over that on each of the others.
+/// Runs each of `work`'s scenarios on its pool, one run of each in turn, so
+/// that all of them meet the same minutes of the machine, until each has
+/// done `operator_steps` of work counted at the fixed step's rate, and
+/// times them; with each turn's wall time on the first over that on each of
+/// the others. The scenarios must be one scenario's work (the same
+/// operators, duration and contact step), as `--compare-*` compare.
 fn time_in_turn<const N: usize>(
-    scenario: &Arc<ResolvedScenario>,
-    pools: [&Arc<rayon::ThreadPool>; N],
+    work: [(&Arc<ResolvedScenario>, &Arc<rayon::ThreadPool>); N],
     operator_steps: u64,
 ) -> anyhow::Result<([Timing; N], Vec<[f64; N]>)> {
+    let Some((scenario, _)) = work.first() else {
+        anyhow::bail!("nothing to time");
+    };
+    let same_work = |(other, _): &(&Arc<ResolvedScenario>, _)| {
+        other.operators.len() == scenario.operators.len()
+            && other.duration_secs == scenario.duration_secs
+            && other.scenario.dt_secs == scenario.scenario.dt_secs
+    };
+    anyhow::ensure!(
+        work.iter().all(same_work),
+        "the runs taken in turn must be of one scenario's work: the same operators, duration and dt_secs"
+    );
     let n = scenario.operators.len().max(1) as u64;
     let steps = (scenario.duration_secs / scenario.scenario.dt_secs).round().max(1.0) as u64;
     let runs = operator_steps.div_ceil(n * steps).max(1);
@@ -156,32 +185,37 @@ fn time_in_turn<const N: usize>(
     // end it would be timed as the simulation's (an eighth of the
     // instructions of a standing operator's single run), so it is computed
     // before the clock starts.
-    scenario.jma_intensity();
-    let mut wall_secs = [0.0; N];
+    for (scenario, _) in &work {
+        scenario.jma_intensity();
+    }
+    let mut run_secs: [Vec<f64>; N] = std::array::from_fn(|_| Vec::with_capacity(runs as usize));
     let mut summaries = [const { None }; N];
     let mut ratios = Vec::with_capacity(runs as usize);
     for _ in 0..runs {
         let mut turn = [0.0; N];
-        for (k, pool) in pools.iter().enumerate() {
-            let mut sim = Simulation::new(scenario.clone())?;
+        for (k, (scenario, pool)) in work.iter().enumerate() {
+            let mut sim = Simulation::new(Arc::clone(scenario))?;
             sim.set_thread_pool(Arc::clone(pool));
             let started = Instant::now();
             let s = sim.run(&mut NullSink, u64::MAX, |_| true);
             turn[k] = started.elapsed().as_secs_f64();
-            wall_secs[k] += turn[k];
+            run_secs[k].push(turn[k]);
             summaries[k] = Some(s);
         }
         ratios.push(turn.map(|t| turn[0] / t));
     }
     let mut timings = Vec::with_capacity(N);
-    for (wall_secs, summary) in wall_secs.into_iter().zip(summaries) {
+    for (mut run_secs, summary) in run_secs.into_iter().zip(summaries) {
+        let wall_secs = run_secs.iter().sum();
+        run_secs.sort_by(f64::total_cmp);
         timings.push(Timing {
             runs,
             wall_secs,
+            run_secs,
             summary: summary.context("no run was timed")?,
         });
     }
-    let timings = timings.try_into().ok().context("a timing per pool")?;
+    let timings = timings.try_into().ok().context("a timing per scenario")?;
     Ok((timings, ratios))
 }
 
@@ -197,13 +231,14 @@ fn report(bench: &BenchCase, threads: usize, coarse: Option<f64>, t: &Timing) {
     let falls = s.operators.iter().filter(|o| o.fell).count();
     let stepping = coarse.map_or_else(|| "fixed".to_owned(), |c| format!("{c:.0e}"));
     println!(
-        "{:16} {:>9} {threads:>7} {stepping:>10} {:>4} {:>8.1} {:>8.3} {:>10.0} {:>12.2} {:>9.1} {contacts:>8} {falls:>5}",
+        "{:16} {:>9} {threads:>7} {stepping:>10} {:>4} {:>8.1} {:>8.3} {:>10.0} {:>10.0} {:>12.2} {:>9.1} {contacts:>8} {falls:>5}",
         bench.name,
         bench.operators,
         t.runs,
         s.duration_secs,
         t.wall_secs,
         runs * s.duration_secs / t.wall_secs,
+        s.duration_secs / t.median_secs(),
         fixed_rate_steps / t.wall_secs / 1e6,
         1e9 * t.wall_secs / (runs * s.operator_steps.max(1) as f64),
     );
@@ -223,10 +258,45 @@ mod tests {
         let scenario = Arc::new(ResolvedScenario::resolve(scenario, std::path::Path::new("bench.ron")).unwrap());
         let (one, two) = (bench_pool(1).unwrap(), bench_pool(2).unwrap());
         let work = 2 * 2_000 * Simulation::PARALLEL_MIN_OPERATORS as u64;
-        let ([a, b], turns) = time_in_turn(&scenario, [&one, &two], work).unwrap();
+        let ([a, b], turns) = time_in_turn([(&scenario, &one), (&scenario, &two)], work).unwrap();
         assert_eq!((a.runs, b.runs, turns.len()), (2, 2, 2));
         assert!(turns.iter().all(|[first, r]| *first == 1.0 && *r > 0.0));
         let json = |t: &Timing| serde_json::to_string(&t.summary).unwrap();
         assert_eq!(json(&a), json(&b));
+    }
+
+    /// `--compare-fixed` takes the fixed step and step control in turn: each
+    /// keeps its own results, the ratios are fixed over controlled run for
+    /// run, and a timing's median lies within its runs.
+    #[test]
+    fn the_fixed_step_and_step_control_taken_in_turn_keep_their_own_results() {
+        let mut controlled = crowd(4, 2_000);
+        controlled.coarse_dt_secs = Some(Scenario::RECOMMENDED_COARSE_DT_SECS);
+        let mut fixed = controlled.clone();
+        fixed.coarse_dt_secs = None;
+        let resolve = |s| Arc::new(ResolvedScenario::resolve(s, std::path::Path::new("bench.ron")).unwrap());
+        let (fixed, controlled) = (resolve(fixed), resolve(controlled));
+        let pool = bench_pool(1).unwrap();
+        let work = 3 * 4 * 2_000;
+        let ([f, c], turns) = time_in_turn([(&fixed, &pool), (&controlled, &pool)], work).unwrap();
+        assert_eq!((f.runs, c.runs, turns.len(), f.run_secs.len()), (3, 3, 3, 3));
+        for t in [&f, &c] {
+            assert!(t.run_secs.is_sorted() && t.run_secs[0] <= t.median_secs() && t.median_secs() <= t.run_secs[2]);
+            assert!((t.run_secs.iter().sum::<f64>() - t.wall_secs).abs() < 1e-12);
+        }
+        assert_eq!(f.summary.coarse_dt_secs, None);
+        assert_eq!(c.summary.coarse_dt_secs, Some(Scenario::RECOMMENDED_COARSE_DT_SECS));
+        assert!(f.summary.operator_steps > c.summary.operator_steps);
+        let mut other = crowd(5, 2_000);
+        other.coarse_dt_secs = None;
+        let other = resolve(other);
+        assert!(time_in_turn([(&fixed, &pool), (&other, &pool)], work).is_err());
+    }
+
+    #[test]
+    fn the_median_of_odd_and_even_counts() {
+        assert_eq!(median(&[1.0, 2.0, 7.0]), 2.0);
+        assert_eq!(median(&[1.0, 2.0, 4.0, 7.0]), 3.0);
+        assert!(median(&[]).is_nan());
     }
 }

@@ -3,7 +3,8 @@ use std::fmt;
 use super::Timing;
 
 /// How much faster one timing ran than another of the same work, taken in
-/// turn (`bench --compare-one-thread`): over all the runs, and run for run.
+/// turn (`bench --compare-one-thread`, `--compare-fixed`): over all the
+/// runs, and run for run.
 pub(super) struct SpeedUp {
     whole: f64,
     /// Each turn's ratio, sorted.
@@ -22,14 +23,9 @@ impl SpeedUp {
         }
     }
 
-    /// The middle turn's ratio (the mean of the two middle ones for an even count).
+    /// The middle turn's ratio.
     fn median(&self) -> f64 {
-        let n = self.turns.len();
-        match n {
-            0 => f64::NAN,
-            _ if n % 2 == 1 => self.turns[n / 2],
-            _ => 0.5 * (self.turns[n / 2 - 1] + self.turns[n / 2]),
-        }
+        super::median(&self.turns)
     }
 }
 
