@@ -21,6 +21,8 @@ pub enum ContactFormulation {
 impl ContactFormulation {
     /// The generalised forces `(Qξ, Qθ1, Qθ2)` per plane, sagittal first, of
     /// floor-frame forces on the head, hip and foot.
+    // Inlined for the contact step: see `ParticleGeometry::virtual_work`.
+    #[inline]
     pub fn generalised_forces(
         self,
         body: &Body,

@@ -101,6 +101,12 @@ impl ParticleGeometry {
 
     /// `Q = Σ (∂P/∂q)ᵀ F` for forces on the three particles, per plane
     /// `(Qξ, Qθ1, Qθ2)`: the virtual-work rule of MODEL.md §2.3.
+    // Inlined, with `ContactFormulation::generalised_forces`, into the
+    // contact step, which builds a geometry for its Jacobian alone: the
+    // positions and velocities beside it, and the products with its zero
+    // columns, are then left out. 4.8 % of Case B's instructions
+    // (BENCHMARKS.md), the same bits.
+    #[inline]
     pub fn virtual_work(&self, forces_n: &[DVec3; 3]) -> [[f64; 3]; 2] {
         let mut q = [0.0; 6];
         for (columns, force) in self.jacobian.iter().zip(forces_n) {
