@@ -160,13 +160,17 @@ impl RouteFollower {
         }
         let ramp = (walked_secs / Self::RAMP_SECS).clamp(0.0, 1.0);
         let deceleration = self.walking_speed_m_s / Self::RAMP_SECS;
-        let left_m = self.position_m.distance(self.points_m[self.segment + 1]) + self.to_goal_m[self.segment + 1];
+        let to_corner_m = self.position_m.distance(self.points_m[self.segment + 1]);
+        let left_m = to_corner_m + self.to_goal_m[self.segment + 1];
         let stopping = (2.0 * deceleration * left_m).sqrt();
         let speed = (self.walking_speed_m_s * ramp).min(stopping);
         let mut remaining = speed * dt_secs;
+        // The first distance to the corner is the one just taken: a square
+        // root less at every contact step of a walker.
+        let mut first = Some(to_corner_m);
         while remaining > 0.0 && !self.arrived() {
             let end = self.points_m[self.segment + 1];
-            let left = self.position_m.distance(end);
+            let left = first.take().unwrap_or_else(|| self.position_m.distance(end));
             if remaining < left {
                 self.position_m += (end - self.position_m) * (remaining / left);
                 remaining = 0.0;
