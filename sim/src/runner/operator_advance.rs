@@ -90,13 +90,13 @@ impl<'a> OperatorAdvance<'a> {
                     let head = op.geometry.position(ParticleKind::Head).truncate();
                     advanced.head_peak_m = advanced.head_peak_m.max(head.distance(self.head_start_m[i]));
                 }
-                *body = op.contact_body();
+                op.write_contact_body(body);
                 advanced.fastest_m2_s2 = StepControl::fastest_m2_s2(body);
                 return;
             }
         };
         advanced.push(0, op.advance(ctx, forces_n, floor_touch));
-        *body = op.contact_body();
+        op.write_contact_body(body);
         if plan == OperatorStep::Coarse || self.fine_keeps_fastest {
             advanced.fastest_m2_s2 = StepControl::fastest_m2_s2(body);
         }

@@ -192,19 +192,32 @@ impl SimOperator {
 
     /// What the contact search needs to know about this operator.
     pub fn contact_body(&self) -> ContactBody {
+        let mut body = ContactBody {
+            position_m: [DVec3::ZERO; 3],
+            velocity_m_s: [DVec3::ZERO; 3],
+            radius_m: [0.0; 3],
+            apparent_mass_kg: [0.0; 3],
+            posture: Posture::Upright,
+        };
+        self.write_contact_body(&mut body);
+        body
+    }
+
+    /// [`Self::contact_body`] written over `body` field by field. Built
+    /// whole and then moved, its 200 bytes went through `memcpy` after every
+    /// step of every operator (1 % of Case B's instructions, BENCHMARKS.md).
+    #[inline]
+    pub(crate) fn write_contact_body(&self, body: &mut ContactBody) {
         let b = &self.body;
-        let radius = [b.head_radius_m, b.hip_radius_m, b.foot_radius_m];
-        ContactBody {
-            position_m: self.geometry.position_m,
-            velocity_m_s: self.geometry.velocity_m_s,
-            radius_m: radius,
-            apparent_mass_kg: self.apparent_mass_kg,
-            posture: match self.state.mode {
-                OperatorMode::Standing | OperatorMode::Walking => Posture::Upright,
-                OperatorMode::Falling => Posture::Falling,
-                OperatorMode::Down => Posture::Down,
-            },
-        }
+        body.position_m = self.geometry.position_m;
+        body.velocity_m_s = self.geometry.velocity_m_s;
+        body.radius_m = [b.head_radius_m, b.hip_radius_m, b.foot_radius_m];
+        body.apparent_mass_kg = self.apparent_mass_kg;
+        body.posture = match self.state.mode {
+            OperatorMode::Standing | OperatorMode::Walking => Posture::Upright,
+            OperatorMode::Falling => Posture::Falling,
+            OperatorMode::Down => Posture::Down,
+        };
     }
 
     /// Advances this operator by one step under the contact forces on its
