@@ -266,8 +266,8 @@ mod tests {
     }
 
     /// `--compare-fixed` takes the fixed step and step control in turn: each
-    /// keeps its own results, the ratios are fixed over controlled run for
-    /// run, and a timing's median lies within its runs.
+    /// keeps its own results, each turn gives a ratio, and a timing's median
+    /// lies within its runs.
     #[test]
     fn the_fixed_step_and_step_control_taken_in_turn_keep_their_own_results() {
         let mut controlled = crowd(4, 2_000);
@@ -280,6 +280,7 @@ mod tests {
         let work = 3 * 4 * 2_000;
         let ([f, c], turns) = time_in_turn([(&fixed, &pool), (&controlled, &pool)], work).unwrap();
         assert_eq!((f.runs, c.runs, turns.len(), f.run_secs.len()), (3, 3, 3, 3));
+        assert!(turns.iter().all(|[first, r]| *first == 1.0 && *r > 0.0));
         for t in [&f, &c] {
             assert!(t.run_secs.is_sorted() && t.run_secs[0] <= t.median_secs() && t.median_secs() <= t.run_secs[2]);
             assert!((t.run_secs.iter().sum::<f64>() - t.wall_secs).abs() < 1e-12);
