@@ -107,13 +107,10 @@ impl<'a> OperatorAdvance<'a> {
 
 impl OperatorAdvance<'_> {
     /// Advances every operator as `plan` says, with this step's contact
-    /// forces and floor touches, `parallel` on the current rayon pool. With
-    /// `fine_only`, only those at the contact step advance (inside a window,
-    /// or after a window start's search took the others through it in one
-    /// go), given as their indices in order; the others are left as they
-    /// were, so on one thread a crowd's inner steps cost what its few
-    /// operators at the contact step do. Each operator's arithmetic is
-    /// its own, so the results are the same on any thread count.
+    /// forces and floor touches, `parallel` on the current rayon pool; with
+    /// `fine_only`, only those at the contact step (the others took the
+    /// window in the search's pass). Each operator's arithmetic is its own,
+    /// so the results are the same on any thread count.
     #[expect(clippy::too_many_arguments, reason = "the operators' state, split by owner")]
     pub(super) fn all(
         &self,
@@ -124,39 +121,27 @@ impl OperatorAdvance<'_> {
         forces_n: &[[DVec3; 3]],
         floor_touches: &[Option<ParticleKind>],
         parallel: bool,
-        fine_only: Option<&[usize]>,
+        fine_only: bool,
     ) {
-        let one = |i: usize, op: &mut SimOperator, advanced: &mut Advanced, body: &mut ContactBody| {
-            self.one(i, plan[i], op, advanced, body, &forces_n[i], floor_touches[i]);
+        let one = |(i, ((op, advanced), body)): (usize, ((&mut SimOperator, &mut Advanced), &mut ContactBody))| {
+            if !fine_only || plan[i] == OperatorStep::Fine {
+                self.one(i, plan[i], op, advanced, body, &forces_n[i], floor_touches[i]);
+            }
         };
-        match fine_only {
-            // Split as the whole crowd is, so that each operator stays on the
-            // thread (and in the cache) it was on: spread out by blocks,
-            // the contact search after it ran slower by as much as this saved.
-            Some(_) if parallel => operators
+        if parallel {
+            operators
                 .par_iter_mut()
                 .zip(advanced.par_iter_mut())
                 .zip(bodies.par_iter_mut())
                 .enumerate()
-                .filter(|(i, _)| plan[*i] == OperatorStep::Fine)
-                .for_each(|(i, ((op, advanced), body))| one(i, op, advanced, body)),
-            Some(fine_list) => {
-                for &i in fine_list {
-                    one(i, &mut operators[i], &mut advanced[i], &mut bodies[i]);
-                }
-            }
-            None if parallel => operators
-                .par_iter_mut()
-                .zip(advanced.par_iter_mut())
-                .zip(bodies.par_iter_mut())
+                .for_each(one);
+        } else {
+            operators
+                .iter_mut()
+                .zip(advanced.iter_mut())
+                .zip(bodies.iter_mut())
                 .enumerate()
-                .for_each(|(i, ((op, advanced), body))| one(i, op, advanced, body)),
-            None => {
-                let all = operators.iter_mut().zip(advanced.iter_mut()).zip(bodies.iter_mut());
-                for (i, ((op, advanced), body)) in all.enumerate() {
-                    one(i, op, advanced, body);
-                }
-            }
+                .for_each(one);
         }
     }
 }

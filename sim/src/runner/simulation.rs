@@ -304,18 +304,20 @@ impl Simulation {
             window_steps,
             fine_keeps_fastest,
         );
-        // After a fused search, and inside a window, only those at the
-        // contact step advance.
-        let fine_only = fused || !window_start;
-        let advancing = if fused { self.control.fine_count() } else { advancing };
+        // After a fused search only those at the contact step are left.
+        let (advancing, fine_only) = if fused {
+            (self.control.fine_count(), true)
+        } else {
+            (advancing, false)
+        };
         let parallel = self.parallel_with(self.threads(), advancing);
         let (operators, advanced, bodies) = (&mut self.operators, &mut self.advanced, &mut self.bodies);
-        let (plan, fine) = (self.control.plan(), fine_only.then(|| self.control.fine_list()));
+        let plan = self.control.plan();
         let (forces, touches) = (&self.forces.applied_n, &self.floor_touches);
-        let mut advance_all = || advance.all(operators, advanced, bodies, plan, forces, touches, parallel, fine);
+        let mut advance_all = || advance.all(operators, advanced, bodies, plan, forces, touches, parallel, fine_only);
         match &self.pool {
             // After a fused search with nobody at the contact step, all are done.
-            _ if fused && advancing == 0 => {}
+            _ if fine_only && advancing == 0 => {}
             Some(pool) if parallel => pool.install(advance_all),
             _ => advance_all(),
         }
@@ -323,17 +325,10 @@ impl Simulation {
         let after = self.time_secs();
         let after_coarse = (start + window_steps) as f64 * dt;
         let plan = self.control.plan();
-        // Inside a window only those at the contact step took a step.
-        let fine_list = self.control.fine_list();
-        let count = if window_start {
-            self.advanced.len()
-        } else {
-            fine_list.len()
-        };
-        for j in 0..count {
-            let i = if window_start { j } else { fine_list[j] };
-            let advanced = &self.advanced[i];
-            self.tracker.note_head_displacement(i, advanced.head_peak_m);
+        for (i, advanced) in self.advanced.iter().enumerate() {
+            if plan[i] != OperatorStep::Skip {
+                self.tracker.note_head_displacement(i, advanced.head_peak_m);
+            }
             for &(k, events) in advanced.events() {
                 // Walking starts and floor touches happen at the start of the
                 // step, the rest at its end.

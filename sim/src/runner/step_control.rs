@@ -20,9 +20,6 @@ pub(crate) struct StepControl {
     participants: Vec<bool>,
     plan: Vec<OperatorStep>,
     fine_count: usize,
-    /// The operators at the contact step, in order: inside a window only
-    /// these advance, and only their steps are looked at.
-    fine_list: Vec<usize>,
 }
 
 impl StepControl {
@@ -59,7 +56,6 @@ impl StepControl {
             participants: vec![true; operators],
             plan: vec![OperatorStep::Fine; operators],
             fine_count: operators,
-            fine_list: (0..operators).collect(),
         }
     }
 
@@ -93,11 +89,6 @@ impl StepControl {
     /// others, step by step.
     pub(crate) fn fine_count(&self) -> usize {
         self.fine_count
-    }
-
-    /// The operators at the contact step in this window, in order.
-    pub(crate) fn fine_list(&self) -> &[usize] {
-        &self.fine_list
     }
 
     /// How far particle `k` of `body` may move in a window of `window_secs`
@@ -200,10 +191,7 @@ impl StepControl {
 
     /// Counts the operators at the contact step once all are chosen.
     pub(crate) fn chosen(&mut self) {
-        self.fine_list.clear();
-        let fine = self.fine.iter().enumerate().filter(|(_, f)| **f);
-        self.fine_list.extend(fine.map(|(i, _)| i));
-        self.fine_count = self.fine_list.len();
+        self.fine_count = self.fine.iter().filter(|f| **f).count();
     }
 
     /// How many operators take every contact step of this window at once.
