@@ -1,7 +1,6 @@
 //! The runner: stepping every operator, events, frames for sinks, and the run summary (MODEL.md §3, §6).
 
 mod advanced;
-mod awake_workers;
 mod event;
 mod frame;
 mod frame_sink;

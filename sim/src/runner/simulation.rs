@@ -3,7 +3,6 @@ use std::sync::Arc;
 use glam::{DVec2, DVec3};
 
 use super::advanced::Advanced;
-use super::awake_workers::with_awake_workers;
 use super::operator_advance::OperatorAdvance;
 use super::operator_step::OperatorStep;
 use super::sim_operator::{CoarseStep, StepContext};
@@ -358,11 +357,10 @@ impl Simulation {
         // pool: each step's parallel part then starts from a worker, whose
         // partner steals half of it, instead of this thread handing every step
         // to the pool and sleeping until it is done. On 2 cores of a VM that
-        // took a fifth off a 1000-operator crowd's time (BENCHMARKS.md). The
-        // pool's other workers are kept awake meanwhile.
+        // took a fifth off a 1000-operator crowd's time (BENCHMARKS.md).
         match self.pool.clone() {
             Some(pool) if self.parallel_with(pool.current_num_threads(), self.operators.len()) => {
-                with_awake_workers(&pool, || self.run_here(sink, check_every, keep_going))
+                pool.install(|| self.run_here(sink, check_every, keep_going))
             }
             _ => self.run_here(sink, check_every, keep_going),
         }
