@@ -192,12 +192,15 @@ impl ContactSet {
     /// margin_m`) that the search reads. One pass over the pool instead of
     /// two: on 2 cores of a VM every hand-over costs a wake-up of tens of µs
     /// (BENCHMARKS.md). `per_block` must leave `step.bodies` as they are;
-    /// the contacts are the same as [`Self::step_with`]'s.
+    /// the contacts are the same as [`Self::step_with`]'s. A caller that
+    /// knows the farthest any particle has moved since the lists were made
+    /// (`moved_m2`, squared, [`NeighbourLists::moved_m2`]) spares the check.
     pub(crate) fn step_in_blocks<B: Send>(
         &mut self,
         step: &SearchStep,
         out: &mut ContactForces,
         margin_m: f64,
+        moved_m2: Option<f64>,
         work: impl IndexedParallelIterator<Item = B>,
         per_block: impl Fn(usize, B, &NeighbourLists) + Sync,
     ) {
@@ -205,7 +208,12 @@ impl ContactSet {
         let limit_m = 0.5 * self.lists.skin_m() - margin_m;
         // Checked before, not beside, the search: `per_block` may act on
         // what the lists say, so they must be right the first time.
-        self.lists.refresh(step.bodies, step.obstacles, limit_m, true);
+        match moved_m2 {
+            Some(moved_m2) => self
+                .lists
+                .refresh_knowing(step.bodies, step.obstacles, limit_m, moved_m2, true),
+            None => self.lists.refresh(step.bodies, step.obstacles, limit_m, true),
+        }
         let search = ContactSearch::of(&self.lists, &self.params, step);
         search.all_in_parallel(&mut self.blocks, &mut self.touches, None, work, per_block);
         self.resolve(step.time_secs, step.dt_secs, out);
@@ -297,6 +305,11 @@ impl ContactSet {
             out.events.push(ended(r, time_secs));
         }
         self.records = records;
+    }
+
+    /// The neighbour lists as the last step left them.
+    pub(crate) fn lists(&self) -> &NeighbourLists {
+        &self.lists
     }
 
     /// Whether any contact is active.

@@ -29,6 +29,10 @@ pub(crate) struct NeighbourLists {
     obstacle_candidates: Vec<(ParticleId, u32)>,
     obstacle_start: Vec<u32>,
     listed_at_m: Vec<[DVec3; 3]>,
+    /// How many times the lists have been made: a caller that keeps track
+    /// of how far the particles have moved since knows whether it still
+    /// measures from where they were listed.
+    generation: u64,
     /// Each block's obstacle candidates and query buffer, when they are
     /// looked for in parallel; the one query buffer when they are not; and
     /// the counting sort's next free slots. Kept, so that making the lists
@@ -54,6 +58,7 @@ impl NeighbourLists {
             obstacle_candidates: Vec::new(),
             obstacle_start: Vec::new(),
             listed_at_m: Vec::new(),
+            generation: 0,
             found: Vec::new(),
             scratch: Vec::new(),
             fill: Vec::new(),
@@ -94,6 +99,38 @@ impl NeighbourLists {
         if self.moved_beyond(bodies, limit_m) {
             self.rebuild(bodies, obstacles, parallel);
         }
+    }
+
+    /// [`Self::refresh`] for a caller that knows the farthest any particle
+    /// has moved since the lists were made, squared (`moved_m2`, from
+    /// [`Self::moved_m2`] at this [`Self::generation`]): no pass over every
+    /// particle to find it.
+    pub(crate) fn refresh_knowing(
+        &mut self,
+        bodies: &[ContactBody],
+        obstacles: &ObstacleSet,
+        limit_m: f64,
+        moved_m2: f64,
+        parallel: bool,
+    ) {
+        if !self.are_of(bodies) || moved_m2 > limit_m * limit_m {
+            self.rebuild(bodies, obstacles, parallel);
+        }
+    }
+
+    /// How many times the lists have been made.
+    pub(crate) fn generation(&self) -> u64 {
+        self.generation
+    }
+
+    /// The farthest one of operator `i`'s particles is from where the lists
+    /// found it, squared, m²; the lists must be of the bodies ([`Self::are_of`]).
+    pub(crate) fn moved_m2(&self, i: usize, body: &ContactBody) -> f64 {
+        body.position_m
+            .iter()
+            .zip(&self.listed_at_m[i])
+            .map(|(p, q)| p.distance_squared(*q))
+            .fold(0.0, f64::max)
     }
 
     /// Whether the lists were made for these bodies (if not, for as many).
@@ -183,6 +220,7 @@ impl NeighbourLists {
         }
         self.listed_at_m.clear();
         self.listed_at_m.extend(bodies.iter().map(|b| b.position_m));
+        self.generation += 1;
     }
 
     /// Whether operator `i` could touch another body or an obstacle before

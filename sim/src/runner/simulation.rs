@@ -54,6 +54,15 @@ pub struct Simulation {
     floor_touched: Vec<usize>,
     control: StepControl,
     bodies_stale: bool,
+    /// After a window start's fused pass ([`Self::choose_and_advance`]):
+    /// the neighbour lists' generation then, and the farthest a particle of
+    /// an operator not at the contact step had moved from where the lists
+    /// found it, squared, m². With the moves of those at the contact step,
+    /// the next window start knows whether the lists are stale without a
+    /// pass over every particle on one thread (BENCHMARKS.md).
+    listed_moved: Option<(u64, f64)>,
+    /// Each block's share of `listed_moved`.
+    block_moved_m2: Vec<f64>,
     operator_steps: u64,
     at_rest: usize,
     pool: Option<Arc<rayon::ThreadPool>>,
@@ -111,6 +120,8 @@ impl Simulation {
             floor_touched: Vec::new(),
             control: StepControl::new(operators.len(), steps_per_coarse),
             bodies_stale: false,
+            listed_moved: None,
+            block_moved_m2: Vec::new(),
             operator_steps: 0,
             at_rest: 0,
             pool: None,
@@ -172,6 +183,7 @@ impl Simulation {
         let op = self.operators.get_mut(index)?;
         // The caller changes the state after this returns.
         self.bodies_stale = true;
+        self.listed_moved = None;
         Some(op)
     }
 

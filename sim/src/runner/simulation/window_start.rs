@@ -2,7 +2,7 @@ use glam::DVec3;
 use rayon::prelude::*;
 
 use super::Simulation;
-use crate::contact::{ContactBody, ContactSet, SearchStep};
+use crate::contact::{ContactBody, ContactSet, NeighbourLists, SearchStep};
 use crate::runner::SimOperator;
 use crate::runner::advanced::Advanced;
 use crate::runner::operator_advance::OperatorAdvance;
@@ -28,6 +28,11 @@ impl Simulation {
         let walk_trigger_secs = self.scenario.walk_trigger_secs;
         let (contacts, forces, control) = (&mut self.contacts, &mut self.forces, &mut self.control);
         let (operators, bodies, obstacles) = (&self.operators, &self.bodies, &*self.obstacles);
+        // The bodies all move after this search: what the last fused pass
+        // knew of their moves no longer holds.
+        if choosing {
+            self.listed_moved = None;
+        }
         let choice = choosing.then(|| {
             let fastest = self.advanced.iter().map(|a| a.fastest_m2_s2);
             WindowChoice::new(bodies, obstacles, fastest, (time_secs, window_secs), walk_trigger_secs)
@@ -94,15 +99,20 @@ impl Simulation {
         let fastest = self.advanced.iter().map(|a| a.fastest_m2_s2);
         let walk_trigger_secs = self.scenario.walk_trigger_secs;
         let choice = WindowChoice::new(bodies, obstacles, fastest, (time_secs, window_secs), walk_trigger_secs);
+        let moved_m2 = self.listed_moved_m2();
         let (contacts, forces, control) = (&mut self.contacts, &mut self.forces, &mut self.control);
+        self.block_moved_m2.resize(self.operators.len().div_ceil(BLOCK), 0.0);
         let work = self
             .operators
             .par_chunks_mut(BLOCK)
             .zip(self.advanced.par_chunks_mut(BLOCK))
             .zip(self.next_bodies.par_chunks_mut(BLOCK))
-            .zip(control.choices_in_blocks(BLOCK));
+            .zip(control.choices_in_blocks(BLOCK))
+            .zip(self.block_moved_m2.par_iter_mut());
         let zero = [DVec3::ZERO; 3];
-        let per_block = |block: usize, (((ops, advanced), next), ((fine, part), plan)): FusedBlock<'_>, lists: &_| {
+        let per_block = |block: usize, (block_work, moved_m2): (FusedBlock<'_>, &mut f64), lists: &NeighbourLists| {
+            let (((ops, advanced), next), ((fine, part), plan)) = block_work;
+            *moved_m2 = 0.0;
             for (k, op) in ops.iter_mut().enumerate() {
                 let i = block * BLOCK + k;
                 (fine[k], part[k], plan[k]) = choice.of(lists, i, op);
@@ -116,16 +126,44 @@ impl Simulation {
                         next[k] = bodies[i];
                     }
                 }
+                // Those at the contact step move on after this pass, and are
+                // measured at the next window start instead.
+                if plan[k] != OperatorStep::Fine {
+                    *moved_m2 = moved_m2.max(lists.moved_m2(i, &next[k]));
+                }
             }
         };
         let margin_m = choice.list_margin_m();
-        let run = || contacts.step_in_blocks(&step, forces, margin_m, work, per_block);
+        let run = || contacts.step_in_blocks(&step, forces, margin_m, moved_m2, work, per_block);
         match &self.pool {
             Some(pool) => pool.install(run),
             None => run(),
         }
         self.control.chosen();
         std::mem::swap(&mut self.bodies, &mut self.next_bodies);
+        let moved_m2 = self.block_moved_m2.iter().copied().fold(0.0, f64::max);
+        self.listed_moved = Some((self.contacts.lists().generation(), moved_m2));
+    }
+}
+
+impl Simulation {
+    /// The farthest any particle has moved since the neighbour lists were
+    /// made, squared, m², when the last window start's fused pass left
+    /// enough to know it without a pass over every particle: since then
+    /// only those at the contact step have moved (the pass left the others'
+    /// bodies as they are now), and the lists have not been made again.
+    fn listed_moved_m2(&self) -> Option<f64> {
+        let (generation, moved_m2) = self.listed_moved?;
+        let lists = self.contacts.lists();
+        if generation != lists.generation() || !lists.are_of(&self.bodies) {
+            return None;
+        }
+        let plan = self.control.plan();
+        let fine = (0..self.bodies.len()).filter(|&i| plan[i] == OperatorStep::Fine);
+        Some(
+            fine.map(|i| lists.moved_m2(i, &self.bodies[i]))
+                .fold(moved_m2, f64::max),
+        )
     }
 }
 
@@ -136,3 +174,43 @@ type FusedBlock<'a> = (
     ((&'a mut [SimOperator], &'a mut [Advanced]), &'a mut [ContactBody]),
     ((&'a mut [bool], &'a mut [bool]), &'a mut [OperatorStep]),
 );
+
+#[cfg(test)]
+mod tests {
+    use std::path::Path;
+    use std::sync::Arc;
+
+    use super::Simulation;
+    use crate::runner::NullSink;
+    use crate::scenario::{ResolvedScenario, Scenario, bench_workloads};
+
+    /// What a window start's fused pass is told of the particles' moves is
+    /// what a pass over every particle finds, to the bit, whenever it is
+    /// told at all: a hint too small would leave stale lists in use, and
+    /// contacts missed on two threads that one thread finds.
+    #[test]
+    fn the_moves_known_from_the_last_pass_are_the_moves_measured() {
+        let mut scenario = bench_workloads::crowd(144, 30_000);
+        scenario.coarse_dt_secs = Some(Scenario::RECOMMENDED_COARSE_DT_SECS);
+        let scenario = ResolvedScenario::resolve(scenario, Path::new("crowd.ron")).expect("the crowd resolves");
+        let mut sim = Simulation::new(Arc::new(scenario)).expect("the controllers solve");
+        let pool = rayon::ThreadPoolBuilder::new().num_threads(2).build().expect("a pool");
+        sim.set_thread_pool(Arc::new(pool));
+        let (mut known, mut window_starts) = (0, 0);
+        while !sim.is_finished() {
+            if sim.control.is_window_start(sim.step) {
+                window_starts += 1;
+                if let Some(hint_m2) = sim.listed_moved_m2() {
+                    let lists = sim.contacts.lists();
+                    let bodies = sim.bodies.iter().enumerate();
+                    let measured_m2 = bodies.map(|(i, b)| lists.moved_m2(i, b)).fold(0.0, f64::max);
+                    assert_eq!(hint_m2.to_bits(), measured_m2.to_bits(), "at step {}", sim.step);
+                    known += 1;
+                }
+            }
+            sim.step(&mut NullSink);
+        }
+        eprintln!("the moves were known at {known} of {window_starts} window starts");
+        assert!(2 * known > window_starts, "the fused pass hardly ran");
+    }
+}
