@@ -1,14 +1,14 @@
 //! `quakesway bench`: simulation speed, with step control and at the fixed step.
 
+mod at_once;
 mod bench_case;
 mod comparison;
 mod speed_up;
 
 use std::sync::Arc;
-use std::time::Instant;
 
 use anyhow::Context as _;
-use quakesway_sim::runner::{EventKind, NullSink, Simulation, Summary};
+use quakesway_sim::runner::{EventKind, Summary};
 use quakesway_sim::scenario::{ResolvedScenario, Scenario};
 
 use bench_case::BenchCase;
@@ -46,7 +46,10 @@ pub struct BenchArgs {
     pub compare_fixed: bool,
     /// Also time the same work on one thread, run for run in turn with
     /// `--threads`, and print the speed-up: both then meet the same
-    /// minutes of a shared machine.
+    /// minutes of a shared machine. Each turn also times as many one-thread
+    /// runs at once as `--threads`, for what the machine gives that many
+    /// threads of independent work: on a shared VM that can be well short
+    /// of the thread count, and no program can do better.
     #[arg(long, conflicts_with = "compare_fixed")]
     pub compare_one_thread: bool,
 }
@@ -101,7 +104,7 @@ pub fn run(args: &BenchArgs) -> anyhow::Result<()> {
     if args.compare_one_thread && threads == 1 {
         anyhow::bail!("--compare-one-thread compares --threads with one thread: give --threads 2 or more");
     }
-    let pool = bench_pool(threads)?;
+    let pool = [bench_pool(threads)?];
     let coarse = (!args.fixed).then_some(Scenario::RECOMMENDED_COARSE_DT_SECS);
     println!(
         "{:16} {:>9} {:>7} {:>10} {:>4} {:>8} {:>8} {:>10} {:>10} {:>12} {:>9} {:>8} {:>5}",
@@ -122,23 +125,30 @@ pub fn run(args: &BenchArgs) -> anyhow::Result<()> {
     for bench in BenchCase::all(args.case, &args.operators, args.secs)? {
         let scenario = Arc::new(bench.resolve(coarse)?);
         if args.compare_one_thread {
-            let one = bench_pool(1)?;
-            let ([alone, timed], ratios) = time_in_turn([(&scenario, &one), (&scenario, &pool)], args.operator_steps)?;
+            let one = [bench_pool(1)?];
+            let at_once = (0..threads)
+                .map(|_| bench_pool(1))
+                .collect::<anyhow::Result<Vec<_>>>()?;
+            let work = [(&scenario, &one[..]), (&scenario, &pool[..]), (&scenario, &at_once[..])];
+            let ([alone, timed, together], ratios) = time_in_turn(work, args.operator_steps)?;
             report(&bench, 1, coarse, &alone);
             report(&bench, threads, coarse, &timed);
-            println!("  {threads} threads vs 1: {}", SpeedUp::of(&alone, &timed, ratios));
+            let speed_up = |k| ratios.iter().map(|r: &[f64; 3]| [r[0], r[k]]).collect();
+            println!("  {threads} threads vs 1: {}", SpeedUp::of(&alone, &timed, speed_up(1)));
+            let machine = SpeedUp::of(&alone, &together, speed_up(2)).times(threads as f64);
+            println!("  {threads} one-thread runs at once vs 1 (what the machine gives {threads} threads): {machine}");
         } else if args.compare_fixed {
             // Run for run in turn, as `--compare-one-thread`: a noisy minute
             // then slows both alike instead of whichever ran in it.
             let fixed_scenario = Arc::new(bench.resolve(None)?);
-            let work = [(&fixed_scenario, &pool), (&scenario, &pool)];
+            let work = [(&fixed_scenario, &pool[..]), (&scenario, &pool[..])];
             let ([fixed, timed], ratios) = time_in_turn(work, args.operator_steps)?;
             report(&bench, threads, coarse, &timed);
             report(&bench, threads, None, &fixed);
             let c = Comparison::of(&fixed.summary, &timed.summary);
             println!("  step control vs fixed: {}; {c}", SpeedUp::of(&fixed, &timed, ratios));
         } else {
-            let ([timed], _) = time_in_turn([(&scenario, &pool)], args.operator_steps)?;
+            let ([timed], _) = time_in_turn([(&scenario, &pool[..])], args.operator_steps)?;
             report(&bench, threads, coarse, &timed);
         }
     }
@@ -155,14 +165,16 @@ fn bench_pool(threads: usize) -> anyhow::Result<Arc<rayon::ThreadPool>> {
     Ok(Arc::new(pool))
 }
 
-/// Runs each of `work`'s scenarios on its pool, one run of each in turn, so
+/// Runs each of `work`'s scenarios on its pools, one go of each in turn, so
 /// that all of them meet the same minutes of the machine, until each has
 /// done `operator_steps` of work counted at the fixed step's rate, and
-/// times them; with each turn's wall time on the first over that on each of
-/// the others. The scenarios must be one scenario's work (the same
-/// operators, duration and contact step), as `--compare-*` compare.
+/// times them; with each turn's wall time of the first over that of each of
+/// the others. A go is one run on each of the pools given, all at once
+/// ([`at_once::run`]), and takes as long as the slowest. The scenarios must
+/// be one scenario's work (the same operators, duration and contact step),
+/// as `--compare-*` compare.
 fn time_in_turn<const N: usize>(
-    work: [(&Arc<ResolvedScenario>, &Arc<rayon::ThreadPool>); N],
+    work: [(&Arc<ResolvedScenario>, &[Arc<rayon::ThreadPool>]); N],
     operator_steps: u64,
 ) -> anyhow::Result<([Timing; N], Vec<[f64; N]>)> {
     let Some((scenario, _)) = work.first() else {
@@ -193,14 +205,11 @@ fn time_in_turn<const N: usize>(
     let mut ratios = Vec::with_capacity(runs as usize);
     for _ in 0..runs {
         let mut turn = [0.0; N];
-        for (k, (scenario, pool)) in work.iter().enumerate() {
-            let mut sim = Simulation::new(Arc::clone(scenario))?;
-            sim.set_thread_pool(Arc::clone(pool));
-            let started = Instant::now();
-            let s = sim.run(&mut NullSink, u64::MAX, |_| true);
-            turn[k] = started.elapsed().as_secs_f64();
+        for (k, (scenario, pools)) in work.iter().enumerate() {
+            let (secs, s) = at_once::run(scenario, pools)?;
+            turn[k] = secs;
             run_secs[k].push(turn[k]);
-            summaries[k] = Some(s);
+            summaries[k] = s.into_iter().next();
         }
         ratios.push(turn.map(|t| turn[0] / t));
     }
@@ -247,6 +256,7 @@ fn report(bench: &BenchCase, threads: usize, coarse: Option<f64>, t: &Timing) {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use quakesway_sim::runner::Simulation;
     use quakesway_sim::scenario::bench_workloads::crowd;
 
     /// Runs taken in turn on a 1- and a 2-thread pool do the same work and
@@ -256,9 +266,9 @@ mod tests {
         let mut scenario = crowd(Simulation::PARALLEL_MIN_OPERATORS, 2_000);
         scenario.coarse_dt_secs = Some(Scenario::RECOMMENDED_COARSE_DT_SECS);
         let scenario = Arc::new(ResolvedScenario::resolve(scenario, std::path::Path::new("bench.ron")).unwrap());
-        let (one, two) = (bench_pool(1).unwrap(), bench_pool(2).unwrap());
+        let (one, two) = ([bench_pool(1).unwrap()], [bench_pool(2).unwrap()]);
         let work = 2 * 2_000 * Simulation::PARALLEL_MIN_OPERATORS as u64;
-        let ([a, b], turns) = time_in_turn([(&scenario, &one), (&scenario, &two)], work).unwrap();
+        let ([a, b], turns) = time_in_turn([(&scenario, &one[..]), (&scenario, &two[..])], work).unwrap();
         assert_eq!((a.runs, b.runs, turns.len()), (2, 2, 2));
         assert!(turns.iter().all(|[first, r]| *first == 1.0 && *r > 0.0));
         let json = |t: &Timing| serde_json::to_string(&t.summary).unwrap();
@@ -276,9 +286,9 @@ mod tests {
         fixed.coarse_dt_secs = None;
         let resolve = |s| Arc::new(ResolvedScenario::resolve(s, std::path::Path::new("bench.ron")).unwrap());
         let (fixed, controlled) = (resolve(fixed), resolve(controlled));
-        let pool = bench_pool(1).unwrap();
+        let pool = [bench_pool(1).unwrap()];
         let work = 3 * 4 * 2_000;
-        let ([f, c], turns) = time_in_turn([(&fixed, &pool), (&controlled, &pool)], work).unwrap();
+        let ([f, c], turns) = time_in_turn([(&fixed, &pool[..]), (&controlled, &pool[..])], work).unwrap();
         assert_eq!((f.runs, c.runs, turns.len(), f.run_secs.len()), (3, 3, 3, 3));
         assert!(turns.iter().all(|[first, r]| *first == 1.0 && *r > 0.0));
         for t in [&f, &c] {
@@ -291,7 +301,28 @@ mod tests {
         let mut other = crowd(5, 2_000);
         other.coarse_dt_secs = None;
         let other = resolve(other);
-        assert!(time_in_turn([(&fixed, &pool), (&other, &pool)], work).is_err());
+        assert!(time_in_turn([(&fixed, &pool[..]), (&other, &pool[..])], work).is_err());
+    }
+
+    /// Runs at once, each on its own one-thread pool, are the same work as
+    /// one alone and get its results: what they did together compares like
+    /// with like.
+    #[test]
+    fn runs_at_once_give_the_summary_of_one_alone() {
+        let mut scenario = crowd(Simulation::PARALLEL_MIN_OPERATORS, 2_000);
+        scenario.coarse_dt_secs = Some(Scenario::RECOMMENDED_COARSE_DT_SECS);
+        let scenario = Arc::new(ResolvedScenario::resolve(scenario, std::path::Path::new("bench.ron")).unwrap());
+        let alone = [bench_pool(1).unwrap()];
+        let (alone_secs, alone) = at_once::run(&scenario, &alone).unwrap();
+        let pools: Vec<_> = (0..3).map(|_| bench_pool(1).unwrap()).collect();
+        let (together_secs, together) = at_once::run(&scenario, &pools).unwrap();
+        assert!(alone_secs > 0.0 && together_secs > 0.0);
+        assert_eq!((alone.len(), together.len()), (1, 3));
+        let json = |s: &Summary| serde_json::to_string(s).unwrap();
+        for s in &together {
+            assert_eq!(json(s), json(&alone[0]));
+        }
+        assert!(at_once::run(&scenario, &[]).is_err());
     }
 
     #[test]

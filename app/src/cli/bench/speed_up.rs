@@ -7,6 +7,8 @@ use super::Timing;
 /// runs, and run for run.
 pub(super) struct SpeedUp {
     whole: f64,
+    /// What the ratio is of: "faster", or "the work" done in the same time.
+    what: &'static str,
     /// Each turn's ratio, sorted.
     turns: Vec<f64>,
 }
@@ -19,7 +21,18 @@ impl SpeedUp {
         turns.sort_by(f64::total_cmp);
         Self {
             whole: slower.wall_secs / faster.wall_secs,
+            what: "faster",
             turns,
+        }
+    }
+
+    /// The ratios `k` times over: how much work `k` runs at once did
+    /// against one run alone, from how much faster one alone was.
+    pub(super) fn times(self, k: f64) -> Self {
+        Self {
+            whole: k * self.whole,
+            what: "the work",
+            turns: self.turns.into_iter().map(|r| k * r).collect(),
         }
     }
 
@@ -34,8 +47,9 @@ impl fmt::Display for SpeedUp {
         let (first, last) = (self.turns.first(), self.turns.last());
         write!(
             f,
-            "{:.2}x faster over {} turn{}; run for run, median {:.2}x, from {:.2}x to {:.2}x",
+            "{:.2}x {} over {} turn{}; run for run, median {:.2}x, from {:.2}x to {:.2}x",
             self.whole,
+            self.what,
             self.turns.len(),
             if self.turns.len() == 1 { "" } else { "s" },
             self.median(),
