@@ -49,7 +49,8 @@ pub struct BenchArgs {
     /// minutes of a shared machine. Each turn also times as many one-thread
     /// runs at once as `--threads`, for what the machine gives that many
     /// threads of independent work: on a shared VM that can be well short
-    /// of the thread count, and no program can do better.
+    /// of the thread count, and a program whose threads share their work
+    /// can hardly do better.
     #[arg(long, conflicts_with = "compare_fixed")]
     pub compare_one_thread: bool,
 }
