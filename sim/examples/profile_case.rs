@@ -87,7 +87,7 @@ fn main() {
     };
     let wall = started.elapsed().as_secs_f64();
     eprintln!(
-        "{case} {stepping}: {:.1} s simulated in {:.3} s wall, {} operator-steps",
+        "{case} {stepping}: {:.1} s simulated in {:.5} s wall, {} operator-steps",
         summary.duration_secs, wall, summary.operator_steps
     );
     println!("{}", serde_json::to_string_pretty(&summary).expect("json"));
