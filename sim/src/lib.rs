@@ -12,6 +12,7 @@ pub mod ground_motion;
 pub mod injury;
 pub mod obstacle;
 pub mod operator;
+mod parallel;
 pub mod runner;
 pub mod scenario;
 pub mod study;

@@ -68,6 +68,7 @@ impl<'a> ContactSearch<'a> {
     }
 
     /// [`Self::all`] on the current rayon pool, each block of operators
+    /// (of [`Self::BLOCK_OPERATORS`], or from each of `starts` to the next)
     /// into its own buffer of `blocks`, one block per task. With
     /// `stale_limit_m`, each block also checks whether one of its
     /// operators' particles has moved more than that since the lists were
@@ -79,11 +80,11 @@ impl<'a> ContactSearch<'a> {
         &self,
         blocks: &mut Vec<Vec<Touch>>,
         touches: &mut Vec<Touch>,
-        stale_limit_m: Option<f64>,
+        (stale_limit_m, starts): (Option<f64>, Option<&[usize]>),
         work: impl IndexedParallelIterator<Item = B>,
         per_block: impl Fn(usize, B, &NeighbourLists) + Sync,
     ) -> bool {
-        let count = self.block_count();
+        let count = self.block_count(starts);
         blocks.resize_with(count, Vec::new);
         let stale = blocks[..count]
             .par_iter_mut()
@@ -94,7 +95,7 @@ impl<'a> ContactSearch<'a> {
             // few blocks, and the pass ends when the slowest block does.
             .with_max_len(1)
             .map(|(block, (out, item))| {
-                let stale = self.block(block, out, stale_limit_m);
+                let stale = self.block(self.block_operators(block, starts), out, stale_limit_m);
                 per_block(block, item, self.lists);
                 stale
             })
@@ -103,19 +104,33 @@ impl<'a> ContactSearch<'a> {
         stale
     }
 
-    /// How many blocks of [`Self::BLOCK_OPERATORS`] the operators make.
-    pub(super) fn block_count(&self) -> usize {
-        self.bodies.len().div_ceil(Self::BLOCK_OPERATORS)
+    /// How many blocks the operators make: of [`Self::BLOCK_OPERATORS`]
+    /// each, or from each of `starts` to the next.
+    pub(super) fn block_count(&self, starts: Option<&[usize]>) -> usize {
+        match starts {
+            Some(starts) => starts.len() - 1,
+            None => self.bodies.len().div_ceil(Self::BLOCK_OPERATORS),
+        }
     }
 
-    /// The contacts of the operators of block `block` into `out`, and, with
-    /// `stale_limit_m`, whether one of their particles has moved more than
-    /// that since the lists were made.
-    fn block(&self, block: usize, out: &mut Vec<Touch>, stale_limit_m: Option<f64>) -> bool {
+    /// The operators of block `block` as [`Self::block_count`] has them.
+    fn block_operators(&self, block: usize, starts: Option<&[usize]>) -> std::ops::Range<usize> {
+        match starts {
+            Some(starts) => starts[block]..starts[block + 1],
+            None => {
+                let start = block * Self::BLOCK_OPERATORS;
+                start..(start + Self::BLOCK_OPERATORS).min(self.bodies.len())
+            }
+        }
+    }
+
+    /// The contacts of `operators` into `out`, and, with `stale_limit_m`,
+    /// whether one of their particles has moved more than that since the
+    /// lists were made.
+    fn block(&self, operators: std::ops::Range<usize>, out: &mut Vec<Touch>, stale_limit_m: Option<f64>) -> bool {
         out.clear();
-        let start = block * Self::BLOCK_OPERATORS;
         let mut stale = false;
-        for i in start..(start + Self::BLOCK_OPERATORS).min(self.bodies.len()) {
+        for i in operators {
             stale |= stale_limit_m.is_some_and(|l| self.lists.has_moved_beyond(i, &self.bodies[i], l));
             self.operator(i, out);
         }

@@ -8,6 +8,7 @@ use super::{
     ActiveContact, ContactBody, ContactEvent, ContactEventKind, ContactKey, ContactParams, NeighbourLists, SearchStep,
 };
 use crate::obstacle::ObstacleSet;
+use crate::parallel::BalancedBlocks;
 
 /// Forces of every contact in one step, per operator and particle.
 #[derive(Clone, Debug, Default)]
@@ -71,6 +72,9 @@ pub struct ContactSet {
     touches: Vec<Touch>,
     /// Each block's contacts when operators are searched in parallel.
     blocks: Vec<Vec<Touch>>,
+    /// The blocks a parallel search among participants goes in
+    /// ([`Self::search_participants_in`]).
+    participant_blocks: Option<BalancedBlocks>,
 }
 
 impl ContactSet {
@@ -88,7 +92,15 @@ impl ContactSet {
             previous: Vec::new(),
             touches: Vec::new(),
             blocks: Vec::new(),
+            participant_blocks: None,
         }
+    }
+
+    /// From now on, a parallel search among participants (inside a step
+    /// control window) goes in `blocks`, not in blocks of
+    /// [`Self::BLOCK_OPERATORS`]: the contacts are the same in any blocks.
+    pub(crate) fn search_participants_in(&mut self, blocks: BalancedBlocks) {
+        self.participant_blocks = Some(blocks);
     }
 
     /// The contact law parameters.
@@ -165,8 +177,12 @@ impl ContactSet {
             let search = ContactSearch::of(&self.lists, &self.params, step);
             let (touches, blocks) = (&mut self.touches, &mut self.blocks);
             let (stale, result) = if parallel {
-                let nothing = rayon::iter::repeat_n((), search.block_count());
-                let search_all = || search.all_in_parallel(blocks, touches, check, nothing, |_, (), _| ());
+                let starts = match (step.participants, &self.participant_blocks) {
+                    (Some(_), Some(b)) => Some(b.starts()),
+                    _ => None,
+                };
+                let nothing = rayon::iter::repeat_n((), search.block_count(starts));
+                let search_all = || search.all_in_parallel(blocks, touches, (check, starts), nothing, |_, (), _| ());
                 rayon::join(search_all, || also(search.lists))
             } else {
                 search.all(touches);
@@ -215,7 +231,7 @@ impl ContactSet {
             None => self.lists.refresh(step.bodies, step.obstacles, limit_m, true),
         }
         let search = ContactSearch::of(&self.lists, &self.params, step);
-        search.all_in_parallel(&mut self.blocks, &mut self.touches, None, work, per_block);
+        search.all_in_parallel(&mut self.blocks, &mut self.touches, (None, None), work, per_block);
         self.resolve(step.time_secs, step.dt_secs, out);
     }
 

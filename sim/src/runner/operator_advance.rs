@@ -123,11 +123,7 @@ impl OperatorAdvance<'_> {
         parallel: bool,
         fine_only: bool,
     ) {
-        let one = |(i, ((op, advanced), body)): (usize, ((&mut SimOperator, &mut Advanced), &mut ContactBody))| {
-            if !fine_only || plan[i] == OperatorStep::Fine {
-                self.one(i, plan[i], op, advanced, body, &forces_n[i], floor_touches[i]);
-            }
-        };
+        let one = |item| self.planned(item, plan, (forces_n, floor_touches), fine_only);
         if parallel {
             operators
                 .par_iter_mut()
@@ -142,6 +138,78 @@ impl OperatorAdvance<'_> {
                 .zip(bodies.iter_mut())
                 .enumerate()
                 .for_each(one);
+        }
+    }
+
+    /// [`Self::all`] in parallel, inside a window: in `blocks` (where each
+    /// starts, and where the last ends), halves of them at a time, on the
+    /// current rayon pool.
+    #[expect(clippy::too_many_arguments, reason = "the operators' state, split by owner")]
+    pub(super) fn all_in_blocks(
+        &self,
+        operators: &mut [SimOperator],
+        advanced: &mut [Advanced],
+        bodies: &mut [ContactBody],
+        plan: &[OperatorStep],
+        forces_n: &[[DVec3; 3]],
+        floor_touches: &[Option<ParticleKind>],
+        fine_only: bool,
+        blocks: &[usize],
+    ) {
+        let one = |item: OperatorItem<'_>| self.planned(item, plan, (forces_n, floor_touches), fine_only);
+        in_blocks(blocks, 0, operators, advanced, bodies, &one);
+    }
+
+    /// One operator's advance as [`Self::all`] takes it: `item` is its
+    /// index and its state.
+    #[inline(always)]
+    fn planned(
+        &self,
+        (i, ((op, advanced), body)): OperatorItem<'_>,
+        plan: &[OperatorStep],
+        (forces_n, floor_touches): (&[[DVec3; 3]], &[Option<ParticleKind>]),
+        fine_only: bool,
+    ) {
+        if !fine_only || plan[i] == OperatorStep::Fine {
+            self.one(i, plan[i], op, advanced, body, &forces_n[i], floor_touches[i]);
+        }
+    }
+}
+
+/// An operator's index and state, as the advance goes through them.
+type OperatorItem<'a> = (usize, ((&'a mut SimOperator, &'a mut Advanced), &'a mut ContactBody));
+
+/// `one` on every operator, block by block of `blocks` (the first starting
+/// at operator `first`), halves of the blocks in parallel on the current
+/// rayon pool.
+fn in_blocks<F>(
+    blocks: &[usize],
+    first: usize,
+    operators: &mut [SimOperator],
+    advanced: &mut [Advanced],
+    bodies: &mut [ContactBody],
+    one: &F,
+) where
+    F: Fn(OperatorItem<'_>) + Sync,
+{
+    match *blocks {
+        [] | [_] => {}
+        [start, end] => {
+            let ops = operators.iter_mut().zip(advanced.iter_mut()).zip(bodies.iter_mut());
+            (start..end).zip(ops).for_each(one);
+        }
+        _ => {
+            // Blocks up to `blocks[half]`, and from it: where the second
+            // half's operators start.
+            let half = blocks.len() / 2;
+            let split = blocks[half] - first;
+            let (ops_a, ops_b) = operators.split_at_mut(split);
+            let (adv_a, adv_b) = advanced.split_at_mut(split);
+            let (bodies_a, bodies_b) = bodies.split_at_mut(split);
+            rayon::join(
+                || in_blocks(&blocks[..=half], first, ops_a, adv_a, bodies_a, one),
+                || in_blocks(&blocks[half..], blocks[half], ops_b, adv_b, bodies_b, one),
+            );
         }
     }
 }

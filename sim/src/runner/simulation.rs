@@ -325,12 +325,20 @@ impl Simulation {
         let (operators, advanced, bodies) = (&mut self.operators, &mut self.advanced, &mut self.bodies);
         let plan = self.control.plan();
         let (forces, touches) = (&self.forces.applied_n, &self.floor_touches);
-        let mut advance_all = || advance.all(operators, advanced, bodies, plan, forces, touches, parallel, fine_only);
         match &self.pool {
             // After a fused search with nobody at the contact step, all are done.
             _ if fine_only && advancing == 0 => {}
-            Some(pool) if parallel => pool.install(advance_all),
-            _ => advance_all(),
+            // Inside a window, in blocks with as many at the contact step each.
+            Some(pool) if parallel && !window_start => {
+                let blocks = self.control.fine_blocks().starts();
+                pool.install(|| {
+                    advance.all_in_blocks(operators, advanced, bodies, plan, forces, touches, fine_only, blocks)
+                })
+            }
+            Some(pool) if parallel => {
+                pool.install(|| advance.all(operators, advanced, bodies, plan, forces, touches, parallel, fine_only))
+            }
+            _ => advance.all(operators, advanced, bodies, plan, forces, touches, parallel, fine_only),
         }
         self.step += if jump { window_steps } else { 1 };
         let after = self.time_secs();
@@ -354,6 +362,12 @@ impl Simulation {
         }
         if choosing {
             self.control.plan_inside_window();
+            // The steps inside the window go in parallel, in blocks with as
+            // many at the contact step each, only when these many are.
+            if self.parallel_with(self.threads(), self.control.fine_count()) {
+                self.control.cut_fine_blocks();
+                self.contacts.search_participants_in(*self.control.fine_blocks());
+            }
         }
     }
 

@@ -4,6 +4,7 @@ use super::SimOperator;
 use super::operator_step::OperatorStep;
 use super::window_choice::WindowChoice;
 use crate::contact::{ContactBody, NeighbourLists, Posture};
+use crate::parallel::BalancedBlocks;
 
 /// Step control (docs/step-control.md): time is cut into windows of one
 /// coarse step. At the start of each window, an operator that could touch
@@ -20,6 +21,8 @@ pub(crate) struct StepControl {
     participants: Vec<bool>,
     plan: Vec<OperatorStep>,
     fine_count: usize,
+    /// The operators cut into blocks with as many at the contact step each.
+    fine_blocks: BalancedBlocks,
 }
 
 impl StepControl {
@@ -56,6 +59,7 @@ impl StepControl {
             participants: vec![true; operators],
             plan: vec![OperatorStep::Fine; operators],
             fine_count: operators,
+            fine_blocks: BalancedBlocks::of(std::iter::repeat_n(true, operators)),
         }
     }
 
@@ -192,6 +196,22 @@ impl StepControl {
     /// Counts the operators at the contact step once all are chosen.
     pub(crate) fn chosen(&mut self) {
         self.fine_count = self.fine.iter().filter(|f| **f).count();
+    }
+
+    /// Cuts the operators into blocks with as many at the contact step
+    /// each, once they are chosen, for a window whose steps are taken in
+    /// parallel ([`Self::fine_blocks`]).
+    pub(crate) fn cut_fine_blocks(&mut self) {
+        self.fine_blocks = BalancedBlocks::of(self.fine.iter().copied());
+    }
+
+    /// Where each block of the last [`Self::cut_fine_blocks`] starts, and
+    /// where the last ends. Inside a window only the operators at the
+    /// contact step do anything, and the steps inside it search and
+    /// advance in these blocks. Blocks cut for an earlier window would give
+    /// the same numbers, as any blocks would, only not each thread its share.
+    pub(crate) fn fine_blocks(&self) -> &BalancedBlocks {
+        &self.fine_blocks
     }
 
     /// How many operators take every contact step of this window at once.

@@ -213,4 +213,38 @@ mod tests {
         eprintln!("the moves were known at {known} of {window_starts} window starts");
         assert!(2 * known > window_starts, "the fused pass hardly ran");
     }
+
+    /// Inside a window, the operators at the contact step are searched and
+    /// advanced in blocks with as many of them each (`fine_blocks`): on two
+    /// threads every body is as on one, to the bit, after every step.
+    #[test]
+    fn steps_inside_a_window_in_blocks_are_those_of_one_thread() {
+        let on = |threads| {
+            let mut scenario = bench_workloads::crowd(1000, 30_000);
+            scenario.coarse_dt_secs = Some(Scenario::RECOMMENDED_COARSE_DT_SECS);
+            let scenario = ResolvedScenario::resolve(scenario, Path::new("crowd.ron")).expect("the crowd resolves");
+            let mut sim = Simulation::new(Arc::new(scenario)).expect("the controllers solve");
+            let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build();
+            sim.set_thread_pool(Arc::new(pool.expect("a pool")));
+            sim
+        };
+        let (mut one, mut two) = (on(1), on(2));
+        let bits = |sim: &Simulation| -> Vec<u64> {
+            let body = |b: &crate::contact::ContactBody| [b.position_m, b.velocity_m_s];
+            let values = sim.bodies.iter().flat_map(body).flatten().flat_map(|v| v.to_array());
+            values.map(f64::to_bits).collect()
+        };
+        let mut in_blocks = 0;
+        while !one.is_finished() {
+            if !two.control.is_window_start(two.step) && two.control.fine_blocks().starts().len() > 2 {
+                in_blocks += 1;
+            }
+            one.step(&mut NullSink);
+            two.step(&mut NullSink);
+            assert_eq!(one.step, two.step);
+            assert!(bits(&one) == bits(&two), "the bodies differ after step {}", one.step);
+        }
+        eprintln!("{in_blocks} steps inside windows in blocks");
+        assert!(in_blocks > 0, "no step inside a window was taken in blocks");
+    }
 }
