@@ -114,9 +114,15 @@ impl NeighbourGrid {
 
         let (cell_start, cell_items) = (&self.cell_start, &self.cell_items);
         // Each particle's pairs with the particles of later operators in
-        // the nine cells around it: a pure function of the particle, so the
-        // blocks can be looked through in any order, on any thread.
+        // the nine cells around it, sorted: a pure function of the particle,
+        // so the blocks can be looked through in any order, on any thread.
+        // Particle indices run in id order (operator, then kind in
+        // `ParticleKind::ALL` order), so the particles' sorted pairs one
+        // after another are all the pairs sorted: a few to sort for each
+        // particle, in its block, instead of all of them on one thread after
+        // (BENCHMARKS.md, 2026-12-22).
         let pairs_of = |a: usize, out: &mut Vec<(ParticleId, ParticleId)>| {
+            let first = out.len();
             let (op_a, kind_a) = (a / 3, a % 3);
             let body_a = &bodies[op_a];
             let pa = body_a.position_m[kind_a];
@@ -143,6 +149,7 @@ impl NeighbourGrid {
                     }
                 }
             }
+            out[first..].sort_unstable();
         };
         if parallel {
             let blocks = count.div_ceil(Self::BLOCK_PARTICLES);
@@ -161,7 +168,7 @@ impl NeighbourGrid {
         } else {
             (0..count).for_each(|a| pairs_of(a, pairs));
         }
-        pairs.sort_unstable();
+        debug_assert!(pairs.is_sorted());
     }
 }
 
