@@ -11,14 +11,30 @@ fn repo() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("..")
 }
 
-/// Writes a study into a fresh temporary directory; its base scenario and
-/// records are given by absolute paths.
-fn study_file(name: &str, text: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("quakesway-study-plan-{}-{name}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    let path = dir.join(format!("{name}.ron"));
+/// A study written into a fresh temporary directory, which goes with it.
+struct StudyFile {
+    _dir: tempfile::TempDir,
+    path: PathBuf,
+}
+
+impl std::ops::Deref for StudyFile {
+    type Target = Path;
+
+    fn deref(&self) -> &Path {
+        &self.path
+    }
+}
+
+/// Writes a study into a fresh temporary directory, removed when the file
+/// is dropped; its base scenario and records are given by absolute paths.
+fn study_file(name: &str, text: &str) -> StudyFile {
+    let dir = tempfile::Builder::new()
+        .prefix("quakesway-study-plan-")
+        .tempdir()
+        .unwrap();
+    let path = dir.path().join(format!("{name}.ron"));
     std::fs::write(&path, text).unwrap();
-    path
+    StudyFile { _dir: dir, path }
 }
 
 /// A study on the open floor with El Centro, `extra` spliced into it.
