@@ -107,23 +107,13 @@ impl<'a> OperatorAdvance<'a> {
 
 impl OperatorAdvance<'_> {
     /// Advances every operator as `plan` says, with this step's contact
-    /// forces and floor touches, `parallel` on the current rayon pool; with
-    /// `fine_only`, only those at the contact step (the others took the
-    /// window in the search's pass). Each operator's arithmetic is its own,
-    /// so the results are the same on any thread count.
-    #[expect(clippy::too_many_arguments, reason = "the operators' state, split by owner")]
-    pub(super) fn all(
-        &self,
-        operators: &mut [SimOperator],
-        advanced: &mut [Advanced],
-        bodies: &mut [ContactBody],
-        plan: &[OperatorStep],
-        forces_n: &[[DVec3; 3]],
-        floor_touches: &[Option<ParticleKind>],
-        parallel: bool,
-        fine_only: bool,
-    ) {
-        let one = |item| self.planned(item, plan, (forces_n, floor_touches), fine_only);
+    /// forces and floor touches (`orders`), `parallel` on the current rayon
+    /// pool; with `fine_only`, only those at the contact step (the others
+    /// took the window in the search's pass). Each operator's arithmetic is
+    /// its own, so the results are the same on any thread count.
+    pub(super) fn all(&self, operators: OperatorsMut<'_>, orders: StepOrders<'_>, parallel: bool, fine_only: bool) {
+        let (operators, advanced, bodies) = operators;
+        let one = |item| self.planned(item, orders, fine_only);
         if parallel {
             operators
                 .par_iter_mut()
@@ -144,19 +134,14 @@ impl OperatorAdvance<'_> {
     /// [`Self::all`] in parallel, inside a window: in `blocks` (where each
     /// starts, and where the last ends), halves of them at a time, on the
     /// current rayon pool.
-    #[expect(clippy::too_many_arguments, reason = "the operators' state, split by owner")]
     pub(super) fn all_in_blocks(
         &self,
-        operators: &mut [SimOperator],
-        advanced: &mut [Advanced],
-        bodies: &mut [ContactBody],
-        plan: &[OperatorStep],
-        forces_n: &[[DVec3; 3]],
-        floor_touches: &[Option<ParticleKind>],
+        (operators, advanced, bodies): OperatorsMut<'_>,
+        orders: StepOrders<'_>,
         fine_only: bool,
         blocks: &[usize],
     ) {
-        let one = |item: OperatorItem<'_>| self.planned(item, plan, (forces_n, floor_touches), fine_only);
+        let one = |item: OperatorItem<'_>| self.planned(item, orders, fine_only);
         in_blocks(blocks, 0, operators, advanced, bodies, &one);
     }
 
@@ -166,8 +151,7 @@ impl OperatorAdvance<'_> {
     fn planned(
         &self,
         (i, ((op, advanced), body)): OperatorItem<'_>,
-        plan: &[OperatorStep],
-        (forces_n, floor_touches): (&[[DVec3; 3]], &[Option<ParticleKind>]),
+        (plan, forces_n, floor_touches): StepOrders<'_>,
         fine_only: bool,
     ) {
         if !fine_only || plan[i] == OperatorStep::Fine {
@@ -175,6 +159,13 @@ impl OperatorAdvance<'_> {
         }
     }
 }
+
+/// Every operator's own state, split by owner.
+pub(super) type OperatorsMut<'a> = (&'a mut [SimOperator], &'a mut [Advanced], &'a mut [ContactBody]);
+
+/// What every operator is to do in a step: its plan, its contact forces
+/// and its floor touch.
+pub(super) type StepOrders<'a> = (&'a [OperatorStep], &'a [[DVec3; 3]], &'a [Option<ParticleKind>]);
 
 /// An operator's index and state, as the advance goes through them.
 type OperatorItem<'a> = (usize, ((&'a mut SimOperator, &'a mut Advanced), &'a mut ContactBody));

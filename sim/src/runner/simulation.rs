@@ -322,23 +322,18 @@ impl Simulation {
             (advancing, false)
         };
         let parallel = self.parallel_with(self.threads(), advancing);
-        let (operators, advanced, bodies) = (&mut self.operators, &mut self.advanced, &mut self.bodies);
-        let plan = self.control.plan();
-        let (forces, touches) = (&self.forces.applied_n, &self.floor_touches);
+        let operators = (&mut self.operators[..], &mut self.advanced[..], &mut self.bodies[..]);
+        let orders = (self.control.plan(), &self.forces.applied_n[..], &self.floor_touches[..]);
         match &self.pool {
             // After a fused search with nobody at the contact step, all are done.
             _ if fine_only && advancing == 0 => {}
             // Inside a window, in blocks with as many at the contact step each.
             Some(pool) if parallel && !window_start => {
                 let blocks = self.control.fine_blocks().starts();
-                pool.install(|| {
-                    advance.all_in_blocks(operators, advanced, bodies, plan, forces, touches, fine_only, blocks)
-                })
+                pool.install(|| advance.all_in_blocks(operators, orders, fine_only, blocks))
             }
-            Some(pool) if parallel => {
-                pool.install(|| advance.all(operators, advanced, bodies, plan, forces, touches, parallel, fine_only))
-            }
-            _ => advance.all(operators, advanced, bodies, plan, forces, touches, parallel, fine_only),
+            Some(pool) if parallel => pool.install(|| advance.all(operators, orders, parallel, fine_only)),
+            _ => advance.all(operators, orders, parallel, fine_only),
         }
         self.step += if jump { window_steps } else { 1 };
         let after = self.time_secs();
