@@ -126,11 +126,7 @@ impl NeighbourLists {
     /// The farthest one of operator `i`'s particles is from where the lists
     /// found it, squared, m²; the lists must be of the bodies ([`Self::are_of`]).
     pub(crate) fn moved_m2(&self, i: usize, body: &ContactBody) -> f64 {
-        body.position_m
-            .iter()
-            .zip(&self.listed_at_m[i])
-            .map(|(p, q)| p.distance_squared(*q))
-            .fold(0.0, f64::max)
+        moved_each_m2(body, &self.listed_at_m[i]).fold(0.0, f64::max)
     }
 
     /// Whether the lists were made for these bodies (if not, for as many).
@@ -142,7 +138,8 @@ impl NeighbourLists {
     /// `limit_m` since the lists were made; the lists must be of the bodies
     /// ([`Self::are_of`]).
     pub(crate) fn has_moved_beyond(&self, i: usize, body: &ContactBody, limit_m: f64) -> bool {
-        moved_beyond(body, &self.listed_at_m[i], limit_m * limit_m)
+        let limit_m2 = limit_m * limit_m;
+        moved_each_m2(body, &self.listed_at_m[i]).any(|d2| d2 > limit_m2)
     }
 
     fn moved_beyond(&self, bodies: &[ContactBody], limit_m: f64) -> bool {
@@ -151,7 +148,7 @@ impl NeighbourLists {
             || bodies
                 .iter()
                 .zip(&self.listed_at_m)
-                .any(|(body, listed)| moved_beyond(body, listed, limit_m2))
+                .any(|(body, listed)| moved_each_m2(body, listed).any(|d2| d2 > limit_m2))
     }
 
     /// Makes the lists again for the bodies as they are.
@@ -265,14 +262,10 @@ impl NeighbourLists {
     }
 }
 
-/// Whether a particle of `body` is more than `√limit_m2` from where it was
-/// `listed`.
+/// How far each particle of `body` is from where it was `listed`, squared, m².
 #[inline]
-fn moved_beyond(body: &ContactBody, listed: &[DVec3; 3], limit_m2: f64) -> bool {
-    body.position_m
-        .iter()
-        .zip(listed)
-        .any(|(p, q)| p.distance_squared(*q) > limit_m2)
+fn moved_each_m2<'a>(body: &'a ContactBody, listed: &'a [DVec3; 3]) -> impl Iterator<Item = f64> + 'a {
+    body.position_m.iter().zip(listed).map(|(p, q)| p.distance_squared(*q))
 }
 
 /// Appends the obstacles within the skin of each of operator `op`'s
