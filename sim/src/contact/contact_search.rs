@@ -219,67 +219,84 @@ impl<'a> ContactSearch<'a> {
 
     /// The contact of particle `a` with obstacle `obstacle`, if they overlap.
     fn obstacle(&self, a: ParticleId, obstacle: u32, out: &mut Vec<Touch>) {
-        let (p, body) = (self.params, &self.bodies[a.operator as usize]);
-        let k = a.kind.index();
-        let Some(c) = self
-            .obstacles
-            .sphere_contact(obstacle as usize, body.position_m[k], body.radius_m[k])
-        else {
-            return;
-        };
-        // A falling body lands on furniture through soft tissue, as on
-        // the floor (MODEL.md §4).
-        let s = match body.posture {
-            Posture::Falling => p.body_floor.stiffness(a.kind, p.stiffness(a.kind)),
-            Posture::Upright | Posture::Down => p.stiffness(a.kind),
-        };
-        let law = ContactLaw::new(
-            s.normal_n_per_m,
-            s.normal_n_per_m * s.tangential_ratio,
-            body.apparent_mass_kg[k],
-            &p.body_obstacle,
-        );
-        out.push(Touch {
-            key: ContactKey::Obstacle(a, obstacle),
-            overlap_m: c.overlap_m,
-            normal: c.normal,
-            point_m: c.point_m,
-            v_rel_m_s: -body.velocity_m_s[k],
-            law,
-        });
+        let body = &self.bodies[a.operator as usize];
+        obstacle_touch(self.params, self.obstacles, (a, obstacle), body, out);
     }
 
     /// Operator `i`'s head and hip on the floor, if it is falling and they touch it.
     fn floor(&self, i: usize, out: &mut Vec<Touch>) {
-        let (p, body) = (self.params, &self.bodies[i]);
-        if body.posture == Posture::Falling {
-            // The feet stand on the floor by construction (MODEL.md §3.4).
-            for kind in [ParticleKind::Head, ParticleKind::Hip] {
-                let k = kind.index();
-                let centre = body.position_m[k];
-                let overlap_m = body.radius_m[k] - centre.z;
-                if !(overlap_m > 0.0) {
-                    continue;
-                }
-                let s = p.body_floor.stiffness(kind, p.stiffness(kind));
-                let law = ContactLaw::new(
-                    s.normal_n_per_m,
-                    s.normal_n_per_m * s.tangential_ratio,
-                    body.apparent_mass_kg[k],
-                    &p.body_floor.pair(),
-                );
-                out.push(Touch {
-                    key: ContactKey::Floor(ParticleId {
-                        operator: i as u32,
-                        kind,
-                    }),
-                    overlap_m,
-                    normal: DVec3::Z,
-                    point_m: DVec3::new(centre.x, centre.y, 0.0),
-                    v_rel_m_s: -body.velocity_m_s[k],
-                    law,
-                });
+        floor_touches(self.params, i, &self.bodies[i], out);
+    }
+}
+
+/// The contact of particle `a` of `body` with obstacle `obstacle`, if they
+/// overlap: what the search finds, and an operator apart from everyone
+/// finds for itself (docs/step-control.md).
+#[inline]
+pub(super) fn obstacle_touch(
+    p: &ContactParams,
+    obstacles: &ObstacleSet,
+    (a, obstacle): (ParticleId, u32),
+    body: &ContactBody,
+    out: &mut Vec<Touch>,
+) {
+    let k = a.kind.index();
+    let Some(c) = obstacles.sphere_contact(obstacle as usize, body.position_m[k], body.radius_m[k]) else {
+        return;
+    };
+    // A falling body lands on furniture through soft tissue, as on
+    // the floor (MODEL.md §4).
+    let s = match body.posture {
+        Posture::Falling => p.body_floor.stiffness(a.kind, p.stiffness(a.kind)),
+        Posture::Upright | Posture::Down => p.stiffness(a.kind),
+    };
+    let law = ContactLaw::new(
+        s.normal_n_per_m,
+        s.normal_n_per_m * s.tangential_ratio,
+        body.apparent_mass_kg[k],
+        &p.body_obstacle,
+    );
+    out.push(Touch {
+        key: ContactKey::Obstacle(a, obstacle),
+        overlap_m: c.overlap_m,
+        normal: c.normal,
+        point_m: c.point_m,
+        v_rel_m_s: -body.velocity_m_s[k],
+        law,
+    });
+}
+
+/// Operator `i`'s head and hip on the floor, if `body` is falling and they
+/// touch it, as [`obstacle_touch`] has it for an obstacle.
+#[inline]
+pub(super) fn floor_touches(p: &ContactParams, i: usize, body: &ContactBody, out: &mut Vec<Touch>) {
+    if body.posture == Posture::Falling {
+        // The feet stand on the floor by construction (MODEL.md §3.4).
+        for kind in [ParticleKind::Head, ParticleKind::Hip] {
+            let k = kind.index();
+            let centre = body.position_m[k];
+            let overlap_m = body.radius_m[k] - centre.z;
+            if !(overlap_m > 0.0) {
+                continue;
             }
+            let s = p.body_floor.stiffness(kind, p.stiffness(kind));
+            let law = ContactLaw::new(
+                s.normal_n_per_m,
+                s.normal_n_per_m * s.tangential_ratio,
+                body.apparent_mass_kg[k],
+                &p.body_floor.pair(),
+            );
+            out.push(Touch {
+                key: ContactKey::Floor(ParticleId {
+                    operator: i as u32,
+                    kind,
+                }),
+                overlap_m,
+                normal: DVec3::Z,
+                point_m: DVec3::new(centre.x, centre.y, 0.0),
+                v_rel_m_s: -body.velocity_m_s[k],
+                law,
+            });
         }
     }
 }

@@ -3,10 +3,10 @@ use rayon::prelude::*;
 
 use super::contact_record::ContactRecord;
 use super::contact_search::ContactSearch;
+use super::own_contacts::{OwnContacts, OwnSearch};
 use super::touch::Touch;
-use super::{
-    ActiveContact, ContactBody, ContactEvent, ContactEventKind, ContactKey, ContactParams, NeighbourLists, SearchStep,
-};
+use super::touch_resolution::{self, Resolution, Resolver, ended, started};
+use super::{ActiveContact, ContactBody, ContactEvent, ContactKey, ContactParams, NeighbourLists, SearchStep};
 use crate::obstacle::ObstacleSet;
 use crate::parallel::BalancedBlocks;
 
@@ -58,6 +58,19 @@ impl ContactForces {
         self.written.clear();
         self.active.clear();
         self.events.clear();
+    }
+
+    /// Notes that operator `i`'s entries were written, for the next reset.
+    pub(super) fn note_written(&mut self, i: usize) {
+        self.written.push(i as u32);
+    }
+
+    /// Puts the contacts and events back in key order after some were
+    /// added out of it ([`super::OwnContacts::splice_into`]).
+    pub(crate) fn sort(&mut self) {
+        // Runs of contacts already in order: a stable sort merges them.
+        self.active.sort_by_key(|c| c.key);
+        self.events.sort_by_key(|e| e.key);
     }
 }
 
@@ -119,6 +132,19 @@ impl ContactSet {
         out: &mut ContactForces,
     ) {
         self.step_among(bodies, None, obstacles, time_secs, dt_secs, out);
+    }
+
+    /// [`Self::step`] when no operator takes part: no contacts, and those
+    /// of the last step end, among `operators` operators.
+    pub(crate) fn step_without_anyone(
+        &mut self,
+        operators: usize,
+        (time_secs, dt_secs): (f64, f64),
+        out: &mut ContactForces,
+    ) {
+        out.reset(operators);
+        self.touches.clear();
+        self.resolve(time_secs, dt_secs, out);
     }
 
     /// [`Self::step`] for the operators in `participants` only (all when
@@ -246,81 +272,77 @@ impl ContactSet {
         self.previous.sort_unstable_by_key(|r| r.key);
         let mut records = std::mem::take(&mut self.records);
         records.clear();
-        let mut old = self.previous.iter().peekable();
-        for touch in &self.touches {
-            while let Some(r) = old.next_if(|r| r.key < touch.key) {
-                out.events.push(ended(r, time_secs));
-            }
-            let previous = old.next_if(|r| r.key == touch.key);
-            let onset = previous.is_none();
-            let mut record = match previous {
-                Some(r) => *r,
-                None => {
-                    out.events.push(ContactEvent {
-                        secs: time_secs,
-                        key: touch.key,
-                        kind: ContactEventKind::Started,
-                        point_m: touch.point_m,
-                        normal_speed_m_s: touch.v_rel_m_s.dot(touch.normal),
-                    });
-                    ContactRecord {
-                        key: touch.key,
-                        spring_m: DVec3::ZERO,
-                        started_secs: time_secs,
-                        peak_force_n: 0.0,
-                        peak_secs: time_secs,
-                    }
+        let (events, active) = (&mut out.events, &mut out.active);
+        let (body_n, floor_n, applied_n, written) =
+            (&mut out.body_n, &mut out.floor_n, &mut out.applied_n, &mut out.written);
+        for contact in Resolver::new(&self.previous, &self.touches, (time_secs, dt_secs), &mut records) {
+            let (touch, resolved) = match contact {
+                Resolution::Ended(r) => {
+                    events.push(ended(r, time_secs));
+                    continue;
                 }
+                Resolution::Touched(touch, resolved) => (touch, resolved),
             };
-            let force = touch.law.force(
-                touch.overlap_m,
-                touch.normal,
-                touch.v_rel_m_s,
-                dt_secs,
-                onset,
-                &mut record.spring_m,
-            );
-            let total = force.total_n();
-            let magnitude = total.length();
-            if magnitude > record.peak_force_n {
-                record.peak_force_n = magnitude;
-                record.peak_secs = time_secs;
+            if resolved.onset {
+                events.push(started(touch, time_secs));
             }
-            records.push(record);
+            let (total, applied) = (resolved.total_n, resolved.applied_n);
             let a = touch.key.first();
-            let applied = force.applied_n(dt_secs);
-            out.written.push(a.operator);
+            written.push(a.operator);
             match touch.key {
                 ContactKey::Pair(_, b) => {
-                    out.written.push(b.operator);
-                    out.body_n[a.operator as usize][a.kind.index()] += total;
-                    out.body_n[b.operator as usize][b.kind.index()] -= total;
-                    out.applied_n[a.operator as usize][a.kind.index()] += applied;
-                    out.applied_n[b.operator as usize][b.kind.index()] -= applied;
+                    written.push(b.operator);
+                    body_n[a.operator as usize][a.kind.index()] += total;
+                    body_n[b.operator as usize][b.kind.index()] -= total;
+                    applied_n[a.operator as usize][a.kind.index()] += applied;
+                    applied_n[b.operator as usize][b.kind.index()] -= applied;
                 }
                 ContactKey::Obstacle(..) => {
-                    out.body_n[a.operator as usize][a.kind.index()] += total;
-                    out.applied_n[a.operator as usize][a.kind.index()] += applied;
+                    body_n[a.operator as usize][a.kind.index()] += total;
+                    applied_n[a.operator as usize][a.kind.index()] += applied;
                 }
                 ContactKey::Floor(_) => {
-                    out.floor_n[a.operator as usize][a.kind.index()] += total;
-                    out.applied_n[a.operator as usize][a.kind.index()] += applied;
+                    floor_n[a.operator as usize][a.kind.index()] += total;
+                    applied_n[a.operator as usize][a.kind.index()] += applied;
                 }
             }
-            out.active.push(ActiveContact {
-                key: touch.key,
-                point_m: touch.point_m,
-                normal: touch.normal,
-                overlap_m: touch.overlap_m,
-                force_n: total,
-                sliding: force.sliding,
-                closing_speed_m_s: touch.v_rel_m_s.dot(touch.normal),
-            });
-        }
-        for r in old {
-            out.events.push(ended(r, time_secs));
+            active.push(touch_resolution::active(touch, &resolved));
         }
         self.records = records;
+    }
+
+    /// Lends the histories of the contacts of the operators for which
+    /// `apart(index)`, each to its own contacts (`own` of its entry in
+    /// `operators`), and takes them out of the set until they are given
+    /// back ([`Self::take_back`]): those operators take their window apart
+    /// from everyone (docs/step-control.md).
+    pub(crate) fn lend_records<T>(
+        &mut self,
+        operators: &mut [T],
+        apart: impl Fn(usize) -> bool,
+        own: fn(&mut T) -> &mut OwnContacts,
+    ) {
+        self.records.retain(|r| {
+            let i = r.key.first().operator as usize;
+            if apart(i) {
+                own(&mut operators[i]).lend(*r);
+            }
+            !apart(i)
+        });
+    }
+
+    /// Takes back the histories lent to `own`.
+    pub(crate) fn take_back(&mut self, own: &mut OwnContacts) {
+        self.records.extend(own.give_back());
+    }
+
+    /// What an operator apart reads for its own contacts.
+    pub(crate) fn own_search<'a>(&'a self, obstacles: &'a ObstacleSet) -> OwnSearch<'a> {
+        OwnSearch {
+            lists: &self.lists,
+            params: &self.params,
+            obstacles,
+        }
     }
 
     /// The neighbour lists as the last step left them.
@@ -331,20 +353,6 @@ impl ContactSet {
     /// Whether any contact is active.
     pub fn any_active(&self) -> bool {
         !self.records.is_empty()
-    }
-}
-
-fn ended(r: &ContactRecord, time_secs: f64) -> ContactEvent {
-    ContactEvent {
-        secs: time_secs,
-        key: r.key,
-        kind: ContactEventKind::Ended {
-            started_secs: r.started_secs,
-            peak_force_n: r.peak_force_n,
-            peak_secs: r.peak_secs,
-        },
-        point_m: DVec3::ZERO,
-        normal_speed_m_s: 0.0,
     }
 }
 

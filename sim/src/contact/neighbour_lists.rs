@@ -220,27 +220,24 @@ impl NeighbourLists {
         self.generation += 1;
     }
 
-    /// Whether operator `i` could touch another body or an obstacle before
-    /// its particles have moved `reach_m` each and every other operator's
+    /// Whether operator `i` could touch another body before its particles
+    /// have moved `reach_m` each and every other operator's
     /// `reach_of(operator, particle)`: a gap between two spheres below the
-    /// sum of their reaches, or between a sphere and an obstacle below its
-    /// reach (step control, docs/step-control.md). Floor contacts are left
-    /// to the caller: only falling bodies have them.
+    /// sum of their reaches (step control, docs/step-control.md).
     ///
     /// The lists must have been made since the particles moved more than
     /// `skin/2 − reach` for every reach; each pair's sum is taken in the same
     /// order from either side, so both its operators see the same answer.
-    pub(crate) fn is_near(
+    pub(crate) fn is_near_another(
         &self,
         i: usize,
         bodies: &[ContactBody],
-        obstacles: &ObstacleSet,
         reach_m: &[f64; 3],
         reach_of: impl Fn(usize, usize) -> f64,
     ) -> bool {
         let involved = &self.involved[self.involved_start[i] as usize..self.involved_start[i + 1] as usize];
         let reach = |op: usize, k: usize| if op == i { reach_m[k] } else { reach_of(op, k) };
-        let near_another = involved.iter().any(|&p| {
+        involved.iter().any(|&p| {
             let (a, b) = self.pairs[p as usize];
             let (ia, ib) = (a.operator as usize, b.operator as usize);
             let (body_a, body_b) = (&bodies[ia], &bodies[ib]);
@@ -250,15 +247,27 @@ impl NeighbourLists {
             let (ka, kb) = (a.kind.index(), b.kind.index());
             let limit = body_a.radius_m[ka] + body_b.radius_m[kb] + reach(ia, ka) + reach(ib, kb);
             body_a.position_m[ka].distance_squared(body_b.position_m[kb]) < limit * limit
-        });
-        near_another
-            || self.obstacles_of(i).iter().any(|&(a, obstacle)| {
-                let k = a.kind.index();
-                let body = &bodies[i];
-                obstacles
-                    .sphere_contact(obstacle as usize, body.position_m[k], body.radius_m[k] + reach_m[k])
-                    .is_some()
-            })
+        })
+    }
+
+    /// Whether operator `i` could touch an obstacle before its particles
+    /// have moved `reach_m` each: a gap between a sphere and an obstacle
+    /// below its reach, as [`Self::is_near_another`] has it for bodies.
+    /// Floor contacts are left to the caller: only falling bodies have them.
+    pub(crate) fn is_near_an_obstacle(
+        &self,
+        i: usize,
+        bodies: &[ContactBody],
+        obstacles: &ObstacleSet,
+        reach_m: &[f64; 3],
+    ) -> bool {
+        self.obstacles_of(i).iter().any(|&(a, obstacle)| {
+            let k = a.kind.index();
+            let body = &bodies[i];
+            obstacles
+                .sphere_contact(obstacle as usize, body.position_m[k], body.radius_m[k] + reach_m[k])
+                .is_some()
+        })
     }
 }
 
@@ -270,7 +279,7 @@ fn moved_each_m2<'a>(body: &'a ContactBody, listed: &'a [DVec3; 3]) -> impl Iter
 
 /// Appends the obstacles within the skin of each of operator `op`'s
 /// particles; a body lying on the floor is an obstacle itself and looks for none.
-fn obstacles_near(
+pub(super) fn obstacles_near(
     op: usize,
     body: &ContactBody,
     obstacles: &ObstacleSet,

@@ -1,11 +1,12 @@
 use super::StepEvents;
+use crate::contact::OwnContacts;
 
 /// What one operator did in one call of [`super::Simulation::step`]: its events,
 /// each with the contact step of the window it came in, and how far from
 /// its start its head went (for an operator alone in its window,
 /// docs/step-control.md, the farthest of all its steps). Each operator
 /// works these out on its own thread as it is advanced.
-#[derive(Clone, Copy, Debug, Default)]
+#[derive(Clone, Debug, Default)]
 pub(super) struct Advanced {
     events: [(u64, StepEvents); Self::MOST_EVENTS],
     len: usize,
@@ -13,12 +14,17 @@ pub(super) struct Advanced {
     /// The body's [`super::step_control::StepControl::fastest_m2_s2`] as of the next window
     /// start (step control only); kept from call to call.
     pub(super) fastest_m2_s2: Option<f64>,
+    /// Its contacts through a window it takes apart from everyone, kept
+    /// from call to call once it has been apart: boxed, so that the others
+    /// carry a pointer only through every pass over all of them.
+    pub(super) own: Option<Box<OwnContacts>>,
 }
 
 impl Advanced {
-    /// Walking start, goal and fall: an operator alone in a window cannot
-    /// land, so it has at most these three steps with events.
-    const MOST_EVENTS: usize = 3;
+    /// Walking start, goal, fall and landing: at most these four steps
+    /// with events in one window (an operator alone in it cannot land, one
+    /// apart from everyone can).
+    const MOST_EVENTS: usize = 4;
 
     /// Nothing done yet, for a body whose fastest speed is `fastest_m2_s2`.
     pub(super) fn starting(fastest_m2_s2: Option<f64>) -> Self {

@@ -5,7 +5,7 @@ use super::advanced::Advanced;
 use super::operator_step::OperatorStep;
 use super::step_control::StepControl;
 use super::{SimOperator, StepContext};
-use crate::contact::ContactBody;
+use crate::contact::{ContactBody, OwnSearch};
 use crate::ground_motion::GroundMotion;
 use crate::operator::ParticleKind;
 
@@ -27,6 +27,9 @@ pub(super) struct OperatorAdvance<'a> {
     /// Whether a body at the contact step keeps its fastest speed: only
     /// the last step of a window, whose end the next window start reads.
     fine_keeps_fastest: bool,
+    /// What an operator apart from everyone reads for its own contacts,
+    /// after the window start's search.
+    own_search: Option<OwnSearch<'a>>,
 }
 
 impl<'a> OperatorAdvance<'a> {
@@ -41,6 +44,7 @@ impl<'a> OperatorAdvance<'a> {
         start: u64,
         window_steps: u64,
         fine_keeps_fastest: bool,
+        own_search: Option<OwnSearch<'a>>,
     ) -> Self {
         Self {
             fine_ctx,
@@ -50,6 +54,7 @@ impl<'a> OperatorAdvance<'a> {
             start,
             window_steps,
             fine_keeps_fastest,
+            own_search,
         }
     }
 
@@ -57,7 +62,7 @@ impl<'a> OperatorAdvance<'a> {
     /// and floor touch `floor_touch`, noting what it did in `advanced` and
     /// writing its contact body into `body`.
     #[expect(clippy::too_many_arguments, reason = "one operator's own state, split by owner")]
-    #[inline]
+    #[inline(always)]
     pub(super) fn one(
         &self,
         i: usize,
@@ -94,6 +99,7 @@ impl<'a> OperatorAdvance<'a> {
                 advanced.fastest_m2_s2 = StepControl::fastest_m2_s2(body);
                 return;
             }
+            OperatorStep::Apart => return self.apart(i, op, advanced, body, (forces_n, floor_touch)),
         };
         advanced.push(0, op.advance(ctx, forces_n, floor_touch));
         op.write_contact_body(body);
@@ -106,6 +112,48 @@ impl<'a> OperatorAdvance<'a> {
 }
 
 impl OperatorAdvance<'_> {
+    /// Every contact step of the window of operator `i`, apart from
+    /// everyone (docs/step-control.md): the first with the window start's
+    /// contact forces and floor touch, `first`, the others with the
+    /// contacts it finds itself, as the steps of the whole scenario would.
+    // Kept out of `one`, which every operator takes at every window start.
+    #[inline(never)]
+    fn apart(
+        &self,
+        i: usize,
+        op: &mut SimOperator,
+        advanced: &mut Advanced,
+        body: &mut ContactBody,
+        first: (&[DVec3; 3], Option<ParticleKind>),
+    ) {
+        let Some(search) = &self.own_search else {
+            unreachable!("an operator apart is advanced only after the window start's search");
+        };
+        let mut own = advanced.own.take().unwrap_or_default();
+        own.begin_window();
+        let dt = self.fine_ctx.dt_secs;
+        let (mut forces_n, mut floor_touch) = (*first.0, first.1);
+        for k in 0..self.window_steps {
+            let step = self.start + k;
+            let time_secs = step as f64 * dt;
+            if k > 0 {
+                op.write_contact_body(body);
+                (forces_n, floor_touch) = own.step(search, (i, body), step, (time_secs, dt));
+            }
+            let ctx = StepContext {
+                time_secs,
+                floor_m_s2: self.ground.acceleration_at(time_secs),
+                ..*self.fine_ctx
+            };
+            advanced.push(k, op.advance(&ctx, &forces_n, floor_touch));
+            let head = op.geometry.position(ParticleKind::Head).truncate();
+            advanced.head_peak_m = advanced.head_peak_m.max(head.distance(self.head_start_m[i]));
+        }
+        op.write_contact_body(body);
+        advanced.fastest_m2_s2 = StepControl::fastest_m2_s2(body);
+        advanced.own = Some(own);
+    }
+
     /// Advances every operator as `plan` says, with this step's contact
     /// forces and floor touches (`orders`), `parallel` on the current rayon
     /// pool; with `fine_only`, only those at the contact step (the others
@@ -154,7 +202,7 @@ impl OperatorAdvance<'_> {
         (plan, forces_n, floor_touches): StepOrders<'_>,
         fine_only: bool,
     ) {
-        if !fine_only || plan[i] == OperatorStep::Fine {
+        if !fine_only || matches!(plan[i], OperatorStep::Fine | OperatorStep::Apart) {
             self.one(i, plan[i], op, advanced, body, &forces_n[i], floor_touches[i]);
         }
     }

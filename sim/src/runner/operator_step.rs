@@ -11,4 +11,8 @@ pub(crate) enum OperatorStep {
     /// at the contact step for an event of its own, with nothing in reach
     /// (docs/step-control.md).
     Alone,
+    /// By every contact step of the window at once, with its own contacts
+    /// with obstacles and the floor, after the window start's contacts:
+    /// no other body can reach it through the window (docs/step-control.md).
+    Apart,
 }

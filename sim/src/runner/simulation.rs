@@ -16,6 +16,7 @@ use crate::obstacle::ObstacleSet;
 use crate::operator::ParticleKind;
 use crate::scenario::ResolvedScenario;
 
+mod own_windows;
 mod window_start;
 
 /// A running scenario: every operator, the contacts between them and the
@@ -118,7 +119,15 @@ impl Simulation {
             advanced,
             floor_touches: Vec::new(),
             floor_touched: Vec::new(),
-            control: StepControl::new(operators.len(), steps_per_coarse),
+            // Apart from everyone in a crowd, where each operator apart is
+            // then advanced through its window on its own thread; with a
+            // few, the steps inside a window cost as much either way and
+            // apart adds its bookkeeping. The numbers are the same either way.
+            control: StepControl::new(
+                operators.len(),
+                steps_per_coarse,
+                operators.len() >= Self::PARALLEL_MIN_OPERATORS,
+            ),
             bodies_stale: false,
             listed_moved: None,
             block_moved_m2: Vec::new(),
@@ -259,10 +268,18 @@ impl Simulation {
         // takes the contact step leaves its own before the next one, a body
         // that takes the window at once as it does.
         let fine_keeps_fastest = !fixed && self.control.is_window_start(self.step + 1);
+        if window_start {
+            self.take_back_own_contacts();
+        }
         if fused {
             self.choose_and_advance(&fine_ctx, &coarse_ctx, window_steps, fine_keeps_fastest, window_secs);
         } else {
             self.search(choosing, parallel, search_parallel, time_secs, window_secs);
+        }
+        if choosing {
+            self.lend_own_contacts();
+        } else if !window_start {
+            self.splice_own_contacts();
         }
         self.tracker
             .contacts(&self.operators, &self.forces, &self.obstacles, time_secs, sink);
@@ -275,7 +292,7 @@ impl Simulation {
         }
 
         // A window nobody needs the contact step in is one step for all.
-        let jump = choosing && self.control.fine_count() == 0;
+        let jump = choosing && self.control.fine_count() == 0 && self.control.apart().is_empty();
         let observed = ObservedStep {
             time_secs,
             dt_secs: if jump { coarse_ctx.dt_secs } else { dt },
@@ -302,9 +319,19 @@ impl Simulation {
         } else {
             self.control.fine_count()
         };
-        // An operator alone takes every contact step of the window now.
-        let alone = if choosing { self.control.alone_count() } else { 0 };
+        // An operator alone, or apart, takes every contact step of the window now.
+        let alone = if choosing {
+            self.control.alone_count() + self.control.apart().len()
+        } else {
+            0
+        };
         self.operator_steps += (advancing + alone * (window_steps as usize - 1)) as u64;
+        if !window_start && advancing == 0 {
+            // Inside a window that only those apart from everyone take
+            // the contact step in: they took it at the window start.
+            self.step += 1;
+            return;
+        }
         let start = self.step;
         let advance = OperatorAdvance::new(
             &fine_ctx,
@@ -314,10 +341,11 @@ impl Simulation {
             start,
             window_steps,
             fine_keeps_fastest,
+            (choosing && !self.control.apart().is_empty()).then(|| self.contacts.own_search(&self.obstacles)),
         );
         // After a fused search only those at the contact step are left.
         let (advancing, fine_only) = if fused {
-            (self.control.fine_count(), true)
+            (self.control.fine_count() + self.control.apart().len(), true)
         } else {
             (advancing, false)
         };
@@ -330,6 +358,12 @@ impl Simulation {
             // Inside a window, in blocks with as many at the contact step each.
             Some(pool) if parallel && !window_start => {
                 let blocks = self.control.fine_blocks().starts();
+                pool.install(|| advance.all_in_blocks(operators, orders, fine_only, blocks))
+            }
+            // After a fused search, in blocks with as many apart from
+            // everyone each: each of those takes the whole window now.
+            Some(pool) if parallel && fine_only && !self.control.apart().is_empty() => {
+                let blocks = self.control.apart_blocks().starts();
                 pool.install(|| advance.all_in_blocks(operators, orders, fine_only, blocks))
             }
             Some(pool) if parallel => pool.install(|| advance.all(operators, orders, parallel, fine_only)),
@@ -349,7 +383,7 @@ impl Simulation {
                 let (from, to) = match plan[i] {
                     OperatorStep::Coarse => (time_secs, after_coarse),
                     OperatorStep::Fine | OperatorStep::Skip => (time_secs, after),
-                    OperatorStep::Alone => ((start + k) as f64 * dt, (start + k + 1) as f64 * dt),
+                    OperatorStep::Alone | OperatorStep::Apart => ((start + k) as f64 * dt, (start + k + 1) as f64 * dt),
                 };
                 self.at_rest += usize::from(events.down.is_some());
                 self.tracker.operator_events(i, &events, from, to, sink);
@@ -425,6 +459,7 @@ impl Simulation {
             self.step(sink);
         }
         let time_secs = self.time_secs();
+        self.take_back_own_contacts();
         let still_open = self.contacts.finish(time_secs);
         self.tracker
             .contact_events(&self.operators, &still_open, &self.obstacles, sink);

@@ -21,8 +21,15 @@ pub(crate) struct StepControl {
     participants: Vec<bool>,
     plan: Vec<OperatorStep>,
     fine_count: usize,
+    /// Whether an operator no other body can reach may take its window
+    /// apart from everyone (docs/step-control.md).
+    takes_apart: bool,
+    /// The operators that take this window apart from everyone, in order.
+    apart: Vec<u32>,
     /// The operators cut into blocks with as many at the contact step each.
     fine_blocks: BalancedBlocks,
+    /// And with as many apart from everyone each.
+    apart_blocks: BalancedBlocks,
 }
 
 impl StepControl {
@@ -51,15 +58,20 @@ impl StepControl {
     pub(crate) const SATURATION_WATCH_FRACTION: f64 = 0.9;
 
     /// Step control for `operators` operators, with `steps_per_coarse`
-    /// contact steps per coarse step (1: the fixed step).
-    pub(crate) fn new(operators: usize, steps_per_coarse: u64) -> Self {
+    /// contact steps per coarse step (1: the fixed step), in which an
+    /// operator no other body can reach takes its window apart from
+    /// everyone if `takes_apart`.
+    pub(crate) fn new(operators: usize, steps_per_coarse: u64, takes_apart: bool) -> Self {
         Self {
             steps_per_coarse: steps_per_coarse.max(1),
             fine: vec![true; operators],
             participants: vec![true; operators],
             plan: vec![OperatorStep::Fine; operators],
             fine_count: operators,
+            takes_apart,
+            apart: Vec::new(),
             fine_blocks: BalancedBlocks::of(std::iter::repeat_n(true, operators)),
+            apart_blocks: BalancedBlocks::of(std::iter::repeat_n(true, operators)),
         }
     }
 
@@ -196,6 +208,34 @@ impl StepControl {
     /// Counts the operators at the contact step once all are chosen.
     pub(crate) fn chosen(&mut self) {
         self.fine_count = self.fine.iter().filter(|f| **f).count();
+        if !self.takes_apart {
+            return;
+        }
+        self.apart.clear();
+        let apart = self.plan.iter().enumerate().filter(|(_, p)| **p == OperatorStep::Apart);
+        self.apart.extend(apart.map(|(i, _)| i as u32));
+        if !self.apart.is_empty() {
+            self.apart_blocks = BalancedBlocks::of(self.plan.iter().map(|p| *p == OperatorStep::Apart));
+        }
+    }
+
+    /// The operators cut into blocks with as many apart from everyone
+    /// each, at the last choice with any: the window start advances those
+    /// in these blocks (each takes its whole window then).
+    pub(crate) fn apart_blocks(&self) -> &BalancedBlocks {
+        &self.apart_blocks
+    }
+
+    /// Whether an operator no other body can reach may take its window
+    /// apart from everyone.
+    pub(crate) fn takes_apart(&self) -> bool {
+        self.takes_apart
+    }
+
+    /// The operators that take the window apart from everyone
+    /// (docs/step-control.md), in order, until the next choice.
+    pub(crate) fn apart(&self) -> &[u32] {
+        &self.apart
     }
 
     /// Cuts the operators into blocks with as many at the contact step

@@ -17,19 +17,24 @@ pub(crate) struct WindowChoice<'a> {
     /// [`StepControl::most_reach_m`].
     most_reach_m: f64,
     walk_trigger_secs: Option<f64>,
+    /// Whether an operator no other body can reach takes its window apart
+    /// from everyone ([`OperatorStep::Apart`]), or at the contact step
+    /// with the others.
+    apart: bool,
 }
 
 impl<'a> WindowChoice<'a> {
     /// The choice at `time_secs` of a window of `window_secs`, for bodies
     /// whose fastest particles' squared speeds are `fastest_m2_s2`
     /// ([`StepControl::most_reach_m`]), with walking set off at
-    /// `walk_trigger_secs`.
+    /// `walk_trigger_secs`; see the fields for `apart`.
     pub(crate) fn new(
         bodies: &'a [ContactBody],
         obstacles: &'a ObstacleSet,
         fastest_m2_s2: impl Iterator<Item = Option<f64>>,
         (time_secs, window_secs): (f64, f64),
         walk_trigger_secs: Option<f64>,
+        apart: bool,
     ) -> Self {
         Self {
             bodies,
@@ -38,6 +43,7 @@ impl<'a> WindowChoice<'a> {
             window_secs,
             most_reach_m: StepControl::most_reach_m(fastest_m2_s2, window_secs),
             walk_trigger_secs,
+            apart,
         }
     }
 
@@ -68,11 +74,10 @@ impl<'a> WindowChoice<'a> {
         };
         let reach = [0, 1, 2].map(|k| StepControl::reach_m(body, k, h));
         // A body at rest takes no step, however near the others are.
-        let near = !down
+        let near_another = !down
             && (everyone_near
-                || lists.is_near(i, bodies, self.obstacles, &reach, |j, k| {
-                    StepControl::reach_m(&bodies[j], k, h)
-                }));
+                || lists.is_near_another(i, bodies, &reach, |j, k| StepControl::reach_m(&bodies[j], k, h)));
+        let near = near_another || (!down && lists.is_near_an_obstacle(i, bodies, self.obstacles, &reach));
         // An operator at the contact step for an event of its own, that
         // nothing can touch through the window, takes all its contact
         // steps at once: no other body, obstacle or the floor is within
@@ -80,13 +85,20 @@ impl<'a> WindowChoice<'a> {
         let alone = own && !near && clear_of_the_floor(body, &reach);
         // A body at rest does not move: it only needs its contacts found.
         let fine = (own || near) && !down && !alone;
-        let plan = if fine {
+        // One that no other body can reach can only touch obstacles and the
+        // floor, which stand still: it takes its window apart from the
+        // others, with its own contacts, and is not searched with them.
+        let apart = self.apart && fine && !near_another;
+        let plan = if apart {
+            OperatorStep::Apart
+        } else if fine {
             OperatorStep::Fine
         } else if alone {
             OperatorStep::Alone
         } else {
             OperatorStep::Coarse
         };
+        let fine = fine && !apart;
         (fine, fine || down, plan)
     }
 }

@@ -26,6 +26,7 @@ impl Simulation {
     ) {
         let dt = self.scenario.scenario.dt_secs;
         let walk_trigger_secs = self.scenario.walk_trigger_secs;
+        let apart = self.control.takes_apart();
         let (contacts, forces, control) = (&mut self.contacts, &mut self.forces, &mut self.control);
         let (operators, bodies, obstacles) = (&self.operators, &self.bodies, &*self.obstacles);
         // The bodies all move after this search: what the last fused pass
@@ -35,7 +36,8 @@ impl Simulation {
         }
         let choice = choosing.then(|| {
             let fastest = self.advanced.iter().map(|a| a.fastest_m2_s2);
-            WindowChoice::new(bodies, obstacles, fastest, (time_secs, window_secs), walk_trigger_secs)
+            let window = (time_secs, window_secs);
+            WindowChoice::new(bodies, obstacles, fastest, window, walk_trigger_secs, apart)
         });
         let mut search = || {
             let step = |participants| SearchStep {
@@ -53,9 +55,14 @@ impl Simulation {
                     control.choose(operators, choice, lists, parallel);
                 });
             } else {
-                // Inside a window only the operators at the contact step can touch.
+                // Inside a window only the operators at the contact step can
+                // touch, and bodies at rest; when there are none, nothing can.
                 let participants = (!control.is_window_start(self.step)).then(|| control.participants());
-                contacts.step_with(&step(participants), forces, 0.0, search_parallel, |_| ());
+                if participants.is_some() && control.fine_count() == 0 && self.at_rest == 0 {
+                    contacts.step_without_anyone(bodies.len(), (time_secs, dt), forces);
+                } else {
+                    contacts.step_with(&step(participants), forces, 0.0, search_parallel, |_| ());
+                }
             }
         };
         match &self.pool {
@@ -87,6 +94,7 @@ impl Simulation {
             self.step,
             window_steps,
             fine_keeps_fastest,
+            None,
         );
         let step = SearchStep {
             bodies: &self.bodies,
@@ -98,7 +106,15 @@ impl Simulation {
         let (bodies, obstacles) = (&self.bodies, &*self.obstacles);
         let fastest = self.advanced.iter().map(|a| a.fastest_m2_s2);
         let walk_trigger_secs = self.scenario.walk_trigger_secs;
-        let choice = WindowChoice::new(bodies, obstacles, fastest, (time_secs, window_secs), walk_trigger_secs);
+        let window = (time_secs, window_secs);
+        let choice = WindowChoice::new(
+            bodies,
+            obstacles,
+            fastest,
+            window,
+            walk_trigger_secs,
+            self.control.takes_apart(),
+        );
         let moved_m2 = self.listed_moved_m2();
         let (contacts, forces, control) = (&mut self.contacts, &mut self.forces, &mut self.control);
         self.block_moved_m2.resize(self.operators.len().div_ceil(BLOCK), 0.0);
@@ -121,14 +137,14 @@ impl Simulation {
                     OperatorStep::Coarse | OperatorStep::Alone => {
                         advance.one(i, plan[k], op, &mut advanced[k], &mut next[k], &zero, None)
                     }
-                    OperatorStep::Fine | OperatorStep::Skip => {
+                    OperatorStep::Fine | OperatorStep::Apart | OperatorStep::Skip => {
                         advanced[k].clear();
                         next[k] = bodies[i];
                     }
                 }
                 // Those at the contact step move on after this pass, and are
                 // measured at the next window start instead.
-                if plan[k] != OperatorStep::Fine {
+                if !matches!(plan[k], OperatorStep::Fine | OperatorStep::Apart) {
                     *moved_m2 = moved_m2.max(lists.moved_m2(i, &next[k]));
                 }
             }
@@ -150,8 +166,9 @@ impl Simulation {
     /// The farthest any particle has moved since the neighbour lists were
     /// made, squared, m², when the last window start's fused pass left
     /// enough to know it without a pass over every particle: since then
-    /// only those at the contact step have moved (the pass left the others'
-    /// bodies as they are now), and the lists have not been made again.
+    /// only those at the contact step have moved, apart from everyone or
+    /// not (the pass left the others' bodies as they are now), and the
+    /// lists have not been made again.
     fn listed_moved_m2(&self) -> Option<f64> {
         let (generation, moved_m2) = self.listed_moved?;
         let lists = self.contacts.lists();
@@ -160,8 +177,10 @@ impl Simulation {
         }
         let plan = self.control.plan();
         let fine = (0..self.bodies.len()).filter(|&i| plan[i] == OperatorStep::Fine);
+        let moved = fine.chain(self.control.apart().iter().map(|&i| i as usize));
         Some(
-            fine.map(|i| lists.moved_m2(i, &self.bodies[i]))
+            moved
+                .map(|i| lists.moved_m2(i, &self.bodies[i]))
                 .fold(moved_m2, f64::max),
         )
     }
@@ -182,6 +201,7 @@ mod tests {
 
     use super::Simulation;
     use crate::runner::NullSink;
+    use crate::runner::step_control::StepControl;
     use crate::scenario::{ResolvedScenario, Scenario, bench_workloads};
 
     /// What a window start's fused pass is told of the particles' moves is
@@ -216,7 +236,9 @@ mod tests {
 
     /// Inside a window, the operators at the contact step are searched and
     /// advanced in blocks with as many of them each (`fine_blocks`): on two
-    /// threads every body is as on one, to the bit, after every step.
+    /// threads every body is as on one, to the bit, after every step. The
+    /// crowd's operators by the desks take the contact step with the others
+    /// here, not apart from everyone, as they would by default.
     #[test]
     fn steps_inside_a_window_in_blocks_are_those_of_one_thread() {
         let on = |threads| {
@@ -224,6 +246,8 @@ mod tests {
             scenario.coarse_dt_secs = Some(Scenario::RECOMMENDED_COARSE_DT_SECS);
             let scenario = ResolvedScenario::resolve(scenario, Path::new("crowd.ron")).expect("the crowd resolves");
             let mut sim = Simulation::new(Arc::new(scenario)).expect("the controllers solve");
+            let steps_per_coarse = sim.control.steps_per_coarse();
+            sim.control = StepControl::new(sim.operators.len(), steps_per_coarse, false);
             let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build();
             sim.set_thread_pool(Arc::new(pool.expect("a pool")));
             sim
@@ -246,5 +270,54 @@ mod tests {
         }
         eprintln!("{in_blocks} steps inside windows in blocks");
         assert!(in_blocks > 0, "no step inside a window was taken in blocks");
+    }
+
+    /// In the bench crowd's last windows, some 150 operators lean on its
+    /// desks and no other body can reach them: each takes its window apart
+    /// from everyone, with its own contacts. Every body at every window
+    /// start, and the summary, are those of the same crowd in which they
+    /// take the contact step with the others, to the bit.
+    #[test]
+    fn operators_apart_give_the_numbers_of_the_contact_step_with_the_others() {
+        let on = |takes_apart| {
+            let mut scenario = bench_workloads::crowd(1000, 30_000);
+            scenario.coarse_dt_secs = Some(Scenario::RECOMMENDED_COARSE_DT_SECS);
+            let scenario = ResolvedScenario::resolve(scenario, Path::new("crowd.ron")).expect("the crowd resolves");
+            let mut sim = Simulation::new(Arc::new(scenario)).expect("the controllers solve");
+            let steps_per_coarse = sim.control.steps_per_coarse();
+            sim.control = StepControl::new(sim.operators.len(), steps_per_coarse, takes_apart);
+            let pool = rayon::ThreadPoolBuilder::new().num_threads(2).build();
+            sim.set_thread_pool(Arc::new(pool.expect("a pool")));
+            sim
+        };
+        let (mut apart, mut together) = (on(true), on(false));
+        let to_next_window = |sim: &mut Simulation| {
+            sim.step(&mut NullSink);
+            while !sim.is_finished() && !sim.control.is_window_start(sim.step) {
+                sim.step(&mut NullSink);
+            }
+        };
+        let bits = |sim: &Simulation| -> Vec<u64> {
+            let body = |b: &crate::contact::ContactBody| [b.position_m, b.velocity_m_s];
+            let values = sim.bodies.iter().flat_map(body).flatten().flat_map(|v| v.to_array());
+            values.map(f64::to_bits).collect()
+        };
+        let mut windows_apart = 0;
+        while !apart.is_finished() {
+            to_next_window(&mut apart);
+            to_next_window(&mut together);
+            assert_eq!(apart.step, together.step);
+            assert!(together.control.apart().is_empty());
+            windows_apart += usize::from(apart.control.apart().len() >= 100);
+            assert!(
+                bits(&apart) == bits(&together),
+                "the bodies differ at step {}",
+                apart.step
+            );
+        }
+        let json = |sim: &Simulation| serde_json::to_string(&sim.summary(false)).expect("a summary");
+        assert!(json(&apart) == json(&together), "the summaries differ");
+        eprintln!("{windows_apart} windows with 100 or more operators apart");
+        assert!(windows_apart > 0, "nobody took a window apart");
     }
 }
