@@ -68,9 +68,14 @@ impl ContactForces {
     /// Puts the contacts and events back in key order after some were
     /// added out of it ([`super::OwnContacts::splice_into`]).
     pub(crate) fn sort(&mut self) {
-        // Runs of contacts already in order: a stable sort merges them.
-        self.active.sort_by_key(|c| c.key);
-        self.events.sort_by_key(|e| e.key);
+        // Each key comes once in a step, so an unstable sort, which needs
+        // no buffer, gives the one order; often they are in it already.
+        if !self.active.is_sorted_by_key(|c| c.key) {
+            self.active.sort_unstable_by_key(|c| c.key);
+        }
+        if !self.events.is_sorted_by_key(|e| e.key) {
+            self.events.sort_unstable_by_key(|e| e.key);
+        }
     }
 }
 

@@ -21,8 +21,14 @@ impl BalancedBlocks {
 
     /// The blocks of the indices of `busy`, which says of each whether it is busy.
     pub(crate) fn of(busy: impl Iterator<Item = bool> + Clone) -> Self {
+        Self::of_at_least(busy, Self::LEAST_BUSY_PER_BLOCK)
+    }
+
+    /// [`Self::of`] with at least `least` busy indices per block, for busy
+    /// ones that each take more work than those of [`Self::of`].
+    pub(crate) fn of_at_least(busy: impl Iterator<Item = bool> + Clone, least: usize) -> Self {
         let total = busy.clone().filter(|&b| b).count();
-        let blocks = (total / Self::LEAST_BUSY_PER_BLOCK).clamp(1, Self::MOST_BLOCKS);
+        let blocks = (total / least.max(1)).clamp(1, Self::MOST_BLOCKS);
         let mut starts = [0; Self::MOST_BLOCKS + 1];
         let (mut count, mut seen, mut len) = (1, 0, 0);
         for (i, b) in busy.enumerate() {

@@ -33,6 +33,11 @@ pub(crate) struct StepControl {
 }
 
 impl StepControl {
+    /// Operators apart from everyone per block, at least, at the window
+    /// start that advances them: each takes a whole window of contact
+    /// steps, some 20 µs in the bench crowd, so a few are worth a hand-over,
+    /// and smaller blocks even out what their contacts cost.
+    const LEAST_APART_PER_BLOCK: usize = 4;
     /// A particle's speed may grow by this factor within a coarse step.
     pub(crate) const SPEED_SAFETY: f64 = 2.0;
     /// Bound on a particle's acceleration over a coarse step without contact,
@@ -215,7 +220,8 @@ impl StepControl {
         let apart = self.plan.iter().enumerate().filter(|(_, p)| **p == OperatorStep::Apart);
         self.apart.extend(apart.map(|(i, _)| i as u32));
         if !self.apart.is_empty() {
-            self.apart_blocks = BalancedBlocks::of(self.plan.iter().map(|p| *p == OperatorStep::Apart));
+            let apart = self.plan.iter().map(|p| *p == OperatorStep::Apart);
+            self.apart_blocks = BalancedBlocks::of_at_least(apart, Self::LEAST_APART_PER_BLOCK);
         }
     }
 
