@@ -5,7 +5,7 @@ use super::contact_record::ContactRecord;
 use super::contact_search::ContactSearch;
 use super::own_contacts::{OwnContacts, OwnSearch};
 use super::touch::Touch;
-use super::touch_resolution::{self, Resolution, Resolver, ended, started};
+use super::touch_resolution::{self, Resolver, ended};
 use super::{ActiveContact, ContactBody, ContactEvent, ContactKey, ContactParams, NeighbourLists, SearchStep};
 use crate::obstacle::ObstacleSet;
 use crate::parallel::BalancedBlocks;
@@ -280,17 +280,13 @@ impl ContactSet {
         let (events, active) = (&mut out.events, &mut out.active);
         let (body_n, floor_n, applied_n, written) =
             (&mut out.body_n, &mut out.floor_n, &mut out.applied_n, &mut out.written);
-        for contact in Resolver::new(&self.previous, &self.touches, (time_secs, dt_secs), &mut records) {
-            let (touch, resolved) = match contact {
-                Resolution::Ended(r) => {
-                    events.push(ended(r, time_secs));
-                    continue;
-                }
-                Resolution::Touched(touch, resolved) => (touch, resolved),
-            };
-            if resolved.onset {
-                events.push(started(touch, time_secs));
-            }
+        let resolver = Resolver::new(
+            &self.previous,
+            &self.touches,
+            (time_secs, dt_secs),
+            (&mut records, &mut *events),
+        );
+        for (touch, resolved) in resolver {
             let (total, applied) = (resolved.total_n, resolved.applied_n);
             let a = touch.key.first();
             written.push(a.operator);

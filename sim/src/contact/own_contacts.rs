@@ -4,7 +4,7 @@ use super::contact_record::ContactRecord;
 use super::contact_search::{floor_touches, obstacle_touch};
 use super::neighbour_lists::obstacles_near;
 use super::touch::Touch;
-use super::touch_resolution::{self, Resolution, Resolver, ended, started};
+use super::touch_resolution::{self, Resolver};
 use super::{ActiveContact, ContactBody, ContactEvent, ContactForces, ContactKey, ContactParams, NeighbourLists};
 use crate::obstacle::ObstacleSet;
 use crate::operator::ParticleKind;
@@ -130,17 +130,13 @@ impl OwnContacts {
         let mut floor_touch = None;
         let (events, active) = (&mut self.events, &mut self.active);
         let (events_before, active_before) = (events.len(), active.len());
-        for contact in Resolver::new(&self.previous, &self.touches, (time_secs, dt_secs), &mut records) {
-            let (touch, resolved) = match contact {
-                Resolution::Ended(r) => {
-                    events.push(ended(r, time_secs));
-                    continue;
-                }
-                Resolution::Touched(touch, resolved) => (touch, resolved),
-            };
-            if resolved.onset {
-                events.push(started(touch, time_secs));
-            }
+        let resolver = Resolver::new(
+            &self.previous,
+            &self.touches,
+            (time_secs, dt_secs),
+            (&mut records, &mut *events),
+        );
+        for (touch, resolved) in resolver {
             let k = touch.key.first().kind.index();
             match touch.key {
                 ContactKey::Floor(p) => {

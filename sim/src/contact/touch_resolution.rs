@@ -7,8 +7,6 @@ use super::{ContactEvent, ContactEventKind};
 /// What a touch came to once resolved against its history.
 #[derive(Clone, Copy, Debug)]
 pub(super) struct Resolved {
-    /// Whether the contact began in this step.
-    pub(super) onset: bool,
     /// The force on the first particle, N, floor frame.
     pub(super) total_n: DVec3,
     /// What the equations of motion receive ([`super::ContactForce::applied_n`]).
@@ -17,18 +15,10 @@ pub(super) struct Resolved {
     pub(super) sliding: bool,
 }
 
-/// One of the contacts of a step, as [`Resolver`] goes through them.
-pub(super) enum Resolution<'a> {
-    /// A contact of the last step that this step has no touch for.
-    Ended(&'a ContactRecord),
-    /// A touch of this step, and what it came to.
-    Touched(&'a Touch, Resolved),
-}
-
 /// Resolves `touches`, this step's contacts in key order, against
 /// `previous`, their histories in key order, into `records` (MODEL.md §4),
-/// and yields each contact in key order: those of the last step without a
-/// touch now as ended, the touches with their forces. The whole contact set
+/// and yields each touch in key order with its forces, putting the events
+/// of contacts that begin and end into `events` in key order. The whole contact set
 /// and an operator that takes its window apart from everyone
 /// (docs/step-control.md) both resolve this way, so a contact's numbers are
 /// the same whichever does it. An iterator, not a callback, so that each
@@ -41,6 +31,7 @@ pub(super) struct Resolver<'a, 'r> {
     time_secs: f64,
     dt_secs: f64,
     records: &'r mut Vec<ContactRecord>,
+    events: &'r mut Vec<ContactEvent>,
 }
 
 impl<'a, 'r> Resolver<'a, 'r> {
@@ -50,7 +41,7 @@ impl<'a, 'r> Resolver<'a, 'r> {
         previous: &'a [ContactRecord],
         touches: &'a [Touch],
         (time_secs, dt_secs): (f64, f64),
-        records: &'r mut Vec<ContactRecord>,
+        (records, events): (&'r mut Vec<ContactRecord>, &'r mut Vec<ContactEvent>),
     ) -> Self {
         let mut touches = touches.iter();
         Self {
@@ -60,26 +51,33 @@ impl<'a, 'r> Resolver<'a, 'r> {
             time_secs,
             dt_secs,
             records,
+            events,
         }
     }
 }
 
 impl<'a> Iterator for Resolver<'a, '_> {
-    type Item = Resolution<'a>;
+    type Item = (&'a Touch, Resolved);
 
     // Once per contact: inlined into each caller's loop.
     #[inline(always)]
-    fn next(&mut self) -> Option<Resolution<'a>> {
+    fn next(&mut self) -> Option<(&'a Touch, Resolved)> {
+        let time_secs = self.time_secs;
         let Some(touch) = self.touch else {
-            return self.old.next().map(Resolution::Ended);
+            for r in self.old.by_ref() {
+                self.events.push(ended(r, time_secs));
+            }
+            return None;
         };
-        if let Some(r) = self.old.next_if(|r| r.key < touch.key) {
-            return Some(Resolution::Ended(r));
+        while let Some(r) = self.old.next_if(|r| r.key < touch.key) {
+            self.events.push(ended(r, time_secs));
         }
         self.touch = self.touches.next();
         let previous = self.old.next_if(|r| r.key == touch.key);
         let onset = previous.is_none();
-        let time_secs = self.time_secs;
+        if onset {
+            self.events.push(started(touch, time_secs));
+        }
         let mut record = match previous {
             Some(r) => *r,
             None => ContactRecord {
@@ -106,12 +104,11 @@ impl<'a> Iterator for Resolver<'a, '_> {
         }
         self.records.push(record);
         let resolved = Resolved {
-            onset,
             total_n,
             applied_n: force.applied_n(self.dt_secs),
             sliding: force.sliding,
         };
-        Some(Resolution::Touched(touch, resolved))
+        Some((touch, resolved))
     }
 }
 

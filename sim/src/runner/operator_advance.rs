@@ -79,25 +79,10 @@ impl<'a> OperatorAdvance<'a> {
             OperatorStep::Fine => self.fine_ctx,
             OperatorStep::Coarse => self.coarse_ctx,
             OperatorStep::Alone => {
-                // Every contact step of the window, as the steps of the
-                // whole scenario would take them, without contact forces
-                // (nothing is in reach) and without floor touches.
-                let none = [DVec3::ZERO; 3];
-                let dt = self.fine_ctx.dt_secs;
-                for k in 0..self.window_steps {
-                    let time_secs = (self.start + k) as f64 * dt;
-                    let ctx = StepContext {
-                        time_secs,
-                        floor_m_s2: self.ground.acceleration_at(time_secs),
-                        ..*self.fine_ctx
-                    };
-                    advanced.push(k, op.advance(&ctx, &none, None));
-                    let head = op.geometry.position(ParticleKind::Head).truncate();
-                    advanced.head_peak_m = advanced.head_peak_m.max(head.distance(self.head_start_m[i]));
-                }
-                op.write_contact_body(body);
-                advanced.fastest_m2_s2 = StepControl::fastest_m2_s2(body);
-                return;
+                // Without contact forces (nothing is in reach) and without
+                // floor touches.
+                let none = ([DVec3::ZERO; 3], None);
+                return self.whole_window(i, op, advanced, body, |_, _, _| none);
             }
             OperatorStep::Apart => return self.apart(i, op, advanced, body, (forces_n, floor_touch)),
         };
@@ -112,10 +97,38 @@ impl<'a> OperatorAdvance<'a> {
 }
 
 impl OperatorAdvance<'_> {
-    /// Every contact step of the window of operator `i`, apart from
-    /// everyone (docs/step-control.md): the first with the window start's
-    /// contact forces and floor touch, `first`, the others with the
-    /// contacts it finds itself, as the steps of the whole scenario would.
+    /// Every contact step of the window of operator `i` at once, as the
+    /// steps of the whole scenario would take them, with the contact forces
+    /// and floor touch `contacts(k, op, body)` gives at the window's `k`-th.
+    #[inline(always)]
+    fn whole_window(
+        &self,
+        i: usize,
+        op: &mut SimOperator,
+        advanced: &mut Advanced,
+        body: &mut ContactBody,
+        mut contacts: impl FnMut(u64, &SimOperator, &mut ContactBody) -> ([DVec3; 3], Option<ParticleKind>),
+    ) {
+        let dt = self.fine_ctx.dt_secs;
+        for k in 0..self.window_steps {
+            let time_secs = (self.start + k) as f64 * dt;
+            let (forces_n, floor_touch) = contacts(k, op, body);
+            let ctx = StepContext {
+                time_secs,
+                floor_m_s2: self.ground.acceleration_at(time_secs),
+                ..*self.fine_ctx
+            };
+            advanced.push(k, op.advance(&ctx, &forces_n, floor_touch));
+            let head = op.geometry.position(ParticleKind::Head).truncate();
+            advanced.head_peak_m = advanced.head_peak_m.max(head.distance(self.head_start_m[i]));
+        }
+        op.write_contact_body(body);
+        advanced.fastest_m2_s2 = StepControl::fastest_m2_s2(body);
+    }
+
+    /// The window of operator `i` apart from everyone (docs/step-control.md):
+    /// its first step with the window start's contact forces and floor
+    /// touch, `first`, the others with the contacts it finds itself.
     // Kept out of `one`, which every operator takes at every window start.
     #[inline(never)]
     fn apart(
@@ -131,26 +144,15 @@ impl OperatorAdvance<'_> {
         };
         let mut own = advanced.own.take().unwrap_or_default();
         own.begin_window();
-        let dt = self.fine_ctx.dt_secs;
-        let (mut forces_n, mut floor_touch) = (*first.0, first.1);
-        for k in 0..self.window_steps {
-            let step = self.start + k;
-            let time_secs = step as f64 * dt;
-            if k > 0 {
-                op.write_contact_body(body);
-                (forces_n, floor_touch) = own.step(search, (i, body), step, (time_secs, dt));
+        let (start, dt) = (self.start, self.fine_ctx.dt_secs);
+        self.whole_window(i, op, advanced, body, |k, op, body| {
+            if k == 0 {
+                return (*first.0, first.1);
             }
-            let ctx = StepContext {
-                time_secs,
-                floor_m_s2: self.ground.acceleration_at(time_secs),
-                ..*self.fine_ctx
-            };
-            advanced.push(k, op.advance(&ctx, &forces_n, floor_touch));
-            let head = op.geometry.position(ParticleKind::Head).truncate();
-            advanced.head_peak_m = advanced.head_peak_m.max(head.distance(self.head_start_m[i]));
-        }
-        op.write_contact_body(body);
-        advanced.fastest_m2_s2 = StepControl::fastest_m2_s2(body);
+            op.write_contact_body(body);
+            let step = start + k;
+            own.step(search, (i, body), step, (step as f64 * dt, dt))
+        });
         advanced.own = Some(own);
     }
 
