@@ -268,7 +268,10 @@ impl Simulation {
         // takes the contact step leaves its own before the next one, a body
         // that takes the window at once as it does.
         let fine_keeps_fastest = !fixed && self.control.is_window_start(self.step + 1);
-        if window_start {
+        // Those apart from everyone are back in step with the others at the
+        // end of their window: at the next window start, or at the end of a
+        // run that ends inside it (their window ends there).
+        if window_start || self.is_finished() {
             self.take_back_own_contacts();
         }
         if fused {

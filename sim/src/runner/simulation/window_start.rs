@@ -27,6 +27,7 @@ impl Simulation {
         let dt = self.scenario.scenario.dt_secs;
         let walk_trigger_secs = self.scenario.walk_trigger_secs;
         let apart = self.control.takes_apart();
+        let finished = self.is_finished();
         let (contacts, forces, control) = (&mut self.contacts, &mut self.forces, &mut self.control);
         let (operators, bodies, obstacles) = (&self.operators, &self.bodies, &*self.obstacles);
         // The bodies all move after this search: what the last fused pass
@@ -57,7 +58,10 @@ impl Simulation {
             } else {
                 // Inside a window only the operators at the contact step can
                 // touch, and bodies at rest; when there are none, nothing can.
-                let participants = (!control.is_window_start(self.step)).then(|| control.participants());
+                // A run that ends inside a window ends the windows of those
+                // apart from everyone there: they are searched with everyone.
+                let with_everyone = control.is_window_start(self.step) || (finished && !control.apart().is_empty());
+                let participants = (!with_everyone).then(|| control.participants());
                 if participants.is_some() && control.fine_count() == 0 && self.at_rest == 0 {
                     contacts.step_without_anyone(bodies.len(), (time_secs, dt), forces);
                 } else {
@@ -275,12 +279,14 @@ mod tests {
     /// In the bench crowd's last windows, some 150 operators lean on its
     /// desks and no other body can reach them: each takes its window apart
     /// from everyone, with its own contacts. Every body at every window
-    /// start, and the summary, are those of the same crowd in which they
-    /// take the contact step with the others, to the bit.
+    /// start, and the summary of a run that ends inside a window, are those
+    /// of the same crowd in which they take the contact step with the
+    /// others, to the bit.
     #[test]
     fn operators_apart_give_the_numbers_of_the_contact_step_with_the_others() {
         let on = |takes_apart| {
-            let mut scenario = bench_workloads::crowd(1000, 30_000);
+            // 3.0025 s: the run ends inside a window, half of it.
+            let mut scenario = bench_workloads::crowd(1000, 30_025);
             scenario.coarse_dt_secs = Some(Scenario::RECOMMENDED_COARSE_DT_SECS);
             let scenario = ResolvedScenario::resolve(scenario, Path::new("crowd.ron")).expect("the crowd resolves");
             let mut sim = Simulation::new(Arc::new(scenario)).expect("the controllers solve");
@@ -315,8 +321,16 @@ mod tests {
                 apart.step
             );
         }
-        let json = |sim: &Simulation| serde_json::to_string(&sim.summary(false)).expect("a summary");
-        assert!(json(&apart) == json(&together), "the summaries differ");
+        // The run's end: its final state's contacts, and those still open.
+        let json = |sim: &mut Simulation| {
+            let summary = sim.run(&mut NullSink, u64::MAX, |_| true);
+            let last = format!("{:?}", sim.contact_forces().active);
+            serde_json::to_string(&summary).expect("a summary") + &last
+        };
+        assert!(
+            json(&mut apart) == json(&mut together),
+            "the summaries or the last contacts differ"
+        );
         eprintln!("{windows_apart} windows with 100 or more operators apart");
         assert!(windows_apart > 0, "nobody took a window apart");
     }
