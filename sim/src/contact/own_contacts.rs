@@ -9,16 +9,6 @@ use super::{ActiveContact, ContactBody, ContactEvent, ContactForces, ContactKey,
 use crate::obstacle::ObstacleSet;
 use crate::operator::ParticleKind;
 
-/// What an operator apart from everyone reads for its own contacts
-/// ([`OwnContacts`]): the neighbour lists' obstacles near it, the law and
-/// the obstacles. Shared by all of them, read-only, on any thread.
-#[derive(Clone, Copy)]
-pub(crate) struct OwnSearch<'a> {
-    pub(super) lists: &'a NeighbourLists,
-    pub(super) params: &'a ContactParams,
-    pub(super) obstacles: &'a ObstacleSet,
-}
-
 /// The contacts of one operator that takes its window apart from everyone
 /// (docs/step-control.md): no other body can reach it through the window,
 /// so all it can touch are obstacles and the floor, which stand still, and
@@ -57,6 +47,16 @@ struct OwnStep {
     applied_n: [DVec3; 3],
     active_end: usize,
     events_end: usize,
+}
+
+/// What an operator apart from everyone reads for its own contacts
+/// ([`OwnContacts`]): the neighbour lists' obstacles near it, the law and
+/// the obstacles. Shared by all of them, read-only, on any thread.
+#[derive(Clone, Copy)]
+pub(crate) struct OwnSearch<'a> {
+    pub(super) lists: &'a NeighbourLists,
+    pub(super) params: &'a ContactParams,
+    pub(super) obstacles: &'a ObstacleSet,
 }
 
 impl OwnContacts {
