@@ -272,20 +272,11 @@ impl ContactSet {
     // serial cases (BENCHMARKS.md, 2026-12-22).
     #[inline(always)]
     fn resolve(&mut self, time_secs: f64, dt_secs: f64, out: &mut ContactForces) {
-        // Two buffers swapped each step: no allocation once they have grown.
-        std::mem::swap(&mut self.previous, &mut self.records);
-        self.previous.sort_unstable_by_key(|r| r.key);
-        let mut records = std::mem::take(&mut self.records);
-        records.clear();
+        let histories = (&mut self.records, &mut self.previous);
         let (events, active) = (&mut out.events, &mut out.active);
         let (body_n, floor_n, applied_n, written) =
             (&mut out.body_n, &mut out.floor_n, &mut out.applied_n, &mut out.written);
-        let resolver = Resolver::new(
-            &self.previous,
-            &self.touches,
-            (time_secs, dt_secs),
-            (&mut records, &mut *events),
-        );
+        let resolver = Resolver::new(histories, &self.touches, (time_secs, dt_secs), events);
         for (touch, resolved) in resolver {
             let (total, applied) = (resolved.total_n, resolved.applied_n);
             let a = touch.key.first();
@@ -309,7 +300,6 @@ impl ContactSet {
             }
             active.push(touch_resolution::active(touch, &resolved));
         }
-        self.records = records;
     }
 
     /// Lends the histories of the contacts of the operators for which
@@ -325,10 +315,11 @@ impl ContactSet {
     ) {
         self.records.retain(|r| {
             let i = r.key.first().operator as usize;
-            if apart(i) {
+            let lent = apart(i);
+            if lent {
                 own(&mut operators[i]).lend(*r);
             }
-            !apart(i)
+            !lent
         });
     }
 

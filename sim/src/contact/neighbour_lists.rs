@@ -273,7 +273,7 @@ impl NeighbourLists {
 
 /// How far each particle of `body` is from where it was `listed`, squared, m².
 #[inline]
-fn moved_each_m2<'a>(body: &'a ContactBody, listed: &'a [DVec3; 3]) -> impl Iterator<Item = f64> + 'a {
+pub(super) fn moved_each_m2<'a>(body: &'a ContactBody, listed: &'a [DVec3; 3]) -> impl Iterator<Item = f64> + 'a {
     body.position_m.iter().zip(listed).map(|(p, q)| p.distance_squared(*q))
 }
 

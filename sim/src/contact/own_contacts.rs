@@ -2,7 +2,7 @@ use glam::DVec3;
 
 use super::contact_record::ContactRecord;
 use super::contact_search::{floor_touches, obstacle_touch};
-use super::neighbour_lists::obstacles_near;
+use super::neighbour_lists::{moved_each_m2, obstacles_near};
 use super::touch::Touch;
 use super::touch_resolution::{self, Resolver};
 use super::{ActiveContact, ContactBody, ContactEvent, ContactForces, ContactKey, ContactParams, NeighbourLists};
@@ -96,7 +96,7 @@ impl OwnContacts {
         // the set would make them again, and this operator makes its own.
         let limit_m = 0.5 * lists.skin_m();
         let stale = match &self.candidates_at_m {
-            Some(at) => body.position_m.iter().zip(at).any(|(p, q)| p.distance(*q) > limit_m),
+            Some(at) => moved_each_m2(body, at).any(|d2| d2 > limit_m * limit_m),
             None => lists.has_moved_beyond(i, body, limit_m),
         };
         if stale {
@@ -122,20 +122,13 @@ impl OwnContacts {
         floor_touches(params, i, body, &mut self.touches);
         self.touches.sort_unstable_by_key(|t| t.key);
 
-        std::mem::swap(&mut self.previous, &mut self.records);
-        let mut records = std::mem::take(&mut self.records);
-        records.clear();
         let zero = [DVec3::ZERO; 3];
         let (mut body_n, mut floor_n, mut applied_n) = (zero, zero, zero);
         let mut floor_touch = None;
         let (events, active) = (&mut self.events, &mut self.active);
         let (events_before, active_before) = (events.len(), active.len());
-        let resolver = Resolver::new(
-            &self.previous,
-            &self.touches,
-            (time_secs, dt_secs),
-            (&mut records, &mut *events),
-        );
+        let histories = (&mut self.records, &mut self.previous);
+        let resolver = Resolver::new(histories, &self.touches, (time_secs, dt_secs), &mut *events);
         for (touch, resolved) in resolver {
             let k = touch.key.first().kind.index();
             match touch.key {
@@ -148,7 +141,6 @@ impl OwnContacts {
             applied_n[k] += resolved.applied_n;
             active.push(touch_resolution::active(touch, &resolved));
         }
-        self.records = records;
         if events.len() > events_before || active.len() > active_before {
             self.steps.push(OwnStep {
                 step,

@@ -15,11 +15,10 @@ pub(super) struct Resolved {
     pub(super) sliding: bool,
 }
 
-/// Resolves `touches`, this step's contacts in key order, against
-/// `previous`, their histories in key order, into `records` (MODEL.md §4),
-/// and yields each touch in key order with its forces, putting the events
-/// of contacts that begin and end into `events` in key order. The whole contact set
-/// and an operator that takes its window apart from everyone
+/// Resolves `touches`, this step's contacts in key order, against the last
+/// step's histories into this step's (MODEL.md §4), and yields each touch
+/// in key order with its forces, putting the events of contacts that begin
+/// and end into `events` in key order. The whole contact set and an operator that takes its window apart from everyone
 /// (docs/step-control.md) both resolve this way, so a contact's numbers are
 /// the same whichever does it. An iterator, not a callback, so that each
 /// caller's use of a contact is inlined into its own loop.
@@ -35,14 +34,23 @@ pub(super) struct Resolver<'a, 'r> {
 }
 
 impl<'a, 'r> Resolver<'a, 'r> {
-    /// The contacts of `touches` against `previous`, at `time_secs` for `dt_secs`.
+    /// The contacts of `touches` at `time_secs` for `dt_secs`, against the
+    /// histories in `records`, in any order: they move to `previous`, the
+    /// swap buffer, and `records` receives this step's.
     #[inline(always)]
     pub(super) fn new(
-        previous: &'a [ContactRecord],
+        (records, previous): (&'r mut Vec<ContactRecord>, &'a mut Vec<ContactRecord>),
         touches: &'a [Touch],
         (time_secs, dt_secs): (f64, f64),
-        (records, events): (&'r mut Vec<ContactRecord>, &'r mut Vec<ContactEvent>),
+        events: &'r mut Vec<ContactEvent>,
     ) -> Self {
+        // Two buffers swapped each step: no allocation once they have grown.
+        std::mem::swap(previous, records);
+        // Those lent to operators apart and taken back come last
+        // (docs/step-control.md); otherwise they are in order already.
+        previous.sort_unstable_by_key(|r| r.key);
+        records.clear();
+        let previous: &'a [ContactRecord] = previous;
         let mut touches = touches.iter();
         Self {
             old: previous.iter().peekable(),

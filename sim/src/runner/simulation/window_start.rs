@@ -208,6 +208,27 @@ mod tests {
     use crate::runner::step_control::StepControl;
     use crate::scenario::{ResolvedScenario, Scenario, bench_workloads};
 
+    /// The bench crowd of 1000 for `steps` contact steps under step control,
+    /// on `threads` threads, taking windows apart from everyone if `takes_apart`.
+    fn crowd_of_1000(steps: u64, threads: usize, takes_apart: bool) -> Simulation {
+        let mut scenario = bench_workloads::crowd(1000, steps);
+        scenario.coarse_dt_secs = Some(Scenario::RECOMMENDED_COARSE_DT_SECS);
+        let scenario = ResolvedScenario::resolve(scenario, Path::new("crowd.ron")).expect("the crowd resolves");
+        let mut sim = Simulation::new(Arc::new(scenario)).expect("the controllers solve");
+        let steps_per_coarse = sim.control.steps_per_coarse();
+        sim.control = StepControl::new(sim.operators.len(), steps_per_coarse, takes_apart);
+        let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build();
+        sim.set_thread_pool(Arc::new(pool.expect("a pool")));
+        sim
+    }
+
+    /// Every body's particle positions and velocities, as bits.
+    fn body_bits(sim: &Simulation) -> Vec<u64> {
+        let body = |b: &crate::contact::ContactBody| [b.position_m, b.velocity_m_s];
+        let values = sim.bodies.iter().flat_map(body).flatten().flat_map(|v| v.to_array());
+        values.map(f64::to_bits).collect()
+    }
+
     /// What a window start's fused pass is told of the particles' moves is
     /// what a pass over every particle finds, to the bit, whenever it is
     /// told at all: a hint too small would leave stale lists in use, and
@@ -245,23 +266,7 @@ mod tests {
     /// here, not apart from everyone, as they would by default.
     #[test]
     fn steps_inside_a_window_in_blocks_are_those_of_one_thread() {
-        let on = |threads| {
-            let mut scenario = bench_workloads::crowd(1000, 30_000);
-            scenario.coarse_dt_secs = Some(Scenario::RECOMMENDED_COARSE_DT_SECS);
-            let scenario = ResolvedScenario::resolve(scenario, Path::new("crowd.ron")).expect("the crowd resolves");
-            let mut sim = Simulation::new(Arc::new(scenario)).expect("the controllers solve");
-            let steps_per_coarse = sim.control.steps_per_coarse();
-            sim.control = StepControl::new(sim.operators.len(), steps_per_coarse, false);
-            let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build();
-            sim.set_thread_pool(Arc::new(pool.expect("a pool")));
-            sim
-        };
-        let (mut one, mut two) = (on(1), on(2));
-        let bits = |sim: &Simulation| -> Vec<u64> {
-            let body = |b: &crate::contact::ContactBody| [b.position_m, b.velocity_m_s];
-            let values = sim.bodies.iter().flat_map(body).flatten().flat_map(|v| v.to_array());
-            values.map(f64::to_bits).collect()
-        };
+        let (mut one, mut two) = (crowd_of_1000(30_000, 1, false), crowd_of_1000(30_000, 2, false));
         let mut in_blocks = 0;
         while !one.is_finished() {
             if !two.control.is_window_start(two.step) && two.control.fine_blocks().starts().len() > 2 {
@@ -270,7 +275,11 @@ mod tests {
             one.step(&mut NullSink);
             two.step(&mut NullSink);
             assert_eq!(one.step, two.step);
-            assert!(bits(&one) == bits(&two), "the bodies differ after step {}", one.step);
+            assert!(
+                body_bits(&one) == body_bits(&two),
+                "the bodies differ after step {}",
+                one.step
+            );
         }
         eprintln!("{in_blocks} steps inside windows in blocks");
         assert!(in_blocks > 0, "no step inside a window was taken in blocks");
@@ -284,29 +293,13 @@ mod tests {
     /// others, to the bit.
     #[test]
     fn operators_apart_give_the_numbers_of_the_contact_step_with_the_others() {
-        let on = |takes_apart| {
-            // 3.0025 s: the run ends inside a window, half of it.
-            let mut scenario = bench_workloads::crowd(1000, 30_025);
-            scenario.coarse_dt_secs = Some(Scenario::RECOMMENDED_COARSE_DT_SECS);
-            let scenario = ResolvedScenario::resolve(scenario, Path::new("crowd.ron")).expect("the crowd resolves");
-            let mut sim = Simulation::new(Arc::new(scenario)).expect("the controllers solve");
-            let steps_per_coarse = sim.control.steps_per_coarse();
-            sim.control = StepControl::new(sim.operators.len(), steps_per_coarse, takes_apart);
-            let pool = rayon::ThreadPoolBuilder::new().num_threads(2).build();
-            sim.set_thread_pool(Arc::new(pool.expect("a pool")));
-            sim
-        };
-        let (mut apart, mut together) = (on(true), on(false));
+        // 3.0025 s: the run ends inside a window, half of it.
+        let (mut apart, mut together) = (crowd_of_1000(30_025, 2, true), crowd_of_1000(30_025, 2, false));
         let to_next_window = |sim: &mut Simulation| {
             sim.step(&mut NullSink);
             while !sim.is_finished() && !sim.control.is_window_start(sim.step) {
                 sim.step(&mut NullSink);
             }
-        };
-        let bits = |sim: &Simulation| -> Vec<u64> {
-            let body = |b: &crate::contact::ContactBody| [b.position_m, b.velocity_m_s];
-            let values = sim.bodies.iter().flat_map(body).flatten().flat_map(|v| v.to_array());
-            values.map(f64::to_bits).collect()
         };
         let mut windows_apart = 0;
         while !apart.is_finished() {
@@ -316,7 +309,7 @@ mod tests {
             assert!(together.control.apart().is_empty());
             windows_apart += usize::from(apart.control.apart().len() >= 100);
             assert!(
-                bits(&apart) == bits(&together),
+                body_bits(&apart) == body_bits(&together),
                 "the bodies differ at step {}",
                 apart.step
             );
