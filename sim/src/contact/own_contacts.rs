@@ -1,4 +1,4 @@
-use glam::DVec3;
+use glam::{DVec2, DVec3};
 
 use super::contact_record::ContactRecord;
 use super::contact_search::{floor_touches, obstacle_touch};
@@ -37,11 +37,14 @@ pub(crate) struct OwnContacts {
     spliced: usize,
 }
 
-/// One step's contacts of an operator apart: its forces, and where its
+/// One step's contacts of an operator apart: its forces, its forward axis
+/// then (by the time the step is spliced its state has moved on to the
+/// window's end, and its heading with it if it turns), and where its
 /// contacts and events end in [`OwnContacts`]' lists.
 #[derive(Clone, Copy, Debug)]
 struct OwnStep {
     step: u64,
+    forward: DVec2,
     body_n: [DVec3; 3],
     floor_n: [DVec3; 3],
     applied_n: [DVec3; 3],
@@ -80,13 +83,14 @@ impl OwnContacts {
     }
 
     /// Finds and resolves operator `i`'s contacts at `step`, starting at
-    /// `time_secs` and `dt_secs` long, for its contact body `body`, and
-    /// returns what its equations of motion receive: the applied forces
-    /// per particle, and its first particle on the floor.
+    /// `time_secs` and `dt_secs` long, for its contact body `body` and its
+    /// forward axis `forward`, and returns what its equations of motion
+    /// receive: the applied forces per particle, and its first particle on
+    /// the floor.
     pub(crate) fn step(
         &mut self,
         search: &OwnSearch<'_>,
-        (i, body): (usize, &ContactBody),
+        (i, body, forward): (usize, &ContactBody, DVec2),
         step: u64,
         (time_secs, dt_secs): (f64, f64),
     ) -> ([DVec3; 3], Option<ParticleKind>) {
@@ -144,6 +148,7 @@ impl OwnContacts {
         if events.len() > events_before || active.len() > active_before {
             self.steps.push(OwnStep {
                 step,
+                forward,
                 body_n,
                 floor_n,
                 applied_n,
@@ -157,10 +162,10 @@ impl OwnContacts {
     /// Adds operator `i`'s contacts at `step`, if it had any, to `out`, the
     /// step's contacts of everyone else: their forces, and the contacts
     /// and events, to be put in key order with [`ContactForces::sort`].
-    pub(crate) fn splice_into(&mut self, i: usize, step: u64, out: &mut ContactForces) {
-        let Some(s) = self.steps.get(self.spliced).filter(|s| s.step == step) else {
-            return;
-        };
+    /// Returns its forward axis at that step if it had any: the body frame
+    /// of those forces.
+    pub(crate) fn splice_into(&mut self, i: usize, step: u64, out: &mut ContactForces) -> Option<DVec2> {
+        let s = self.steps.get(self.spliced).filter(|s| s.step == step)?;
         let (active_start, events_start) = match self.spliced.checked_sub(1) {
             Some(last) => (self.steps[last].active_end, self.steps[last].events_end),
             None => (0, 0),
@@ -172,5 +177,6 @@ impl OwnContacts {
         out.active.extend_from_slice(&self.active[active_start..s.active_end]);
         out.events.extend_from_slice(&self.events[events_start..s.events_end]);
         self.spliced += 1;
+        Some(s.forward)
     }
 }

@@ -123,8 +123,13 @@ impl OperatorState {
 
     /// A floor-frame vector in the body frame: (forward-backward, left-right, vertical).
     pub fn to_body_frame(&self, v: DVec3) -> DVec3 {
-        let f = self.forward();
-        let l = f.perp();
-        DVec3::new(v.x * f.x + v.y * f.y, v.x * l.x + v.y * l.y, v.z)
+        Self::to_body_frame_along(self.forward(), v)
+    }
+
+    /// A floor-frame vector in the body frame of a heading whose forward
+    /// axis `e_f` is `forward`.
+    pub fn to_body_frame_along(forward: DVec2, v: DVec3) -> DVec3 {
+        let l = forward.perp();
+        DVec3::new(v.x * forward.x + v.y * forward.y, v.x * l.x + v.y * l.y, v.z)
     }
 }

@@ -72,9 +72,7 @@ impl OperatorTrig {
 
     /// [`OperatorState::to_body_frame`] with [`Self::forward_of`]'s axes.
     pub fn to_body_frame(&self, state: &OperatorState, v: DVec3) -> DVec3 {
-        let f = self.forward_of(state);
-        let l = f.perp();
-        DVec3::new(v.x * f.x + v.y * f.y, v.x * l.x + v.y * l.y, v.z)
+        OperatorState::to_body_frame_along(self.forward_of(state), v)
     }
 
     /// `e_l = (−sin ψ, cos ψ)`.

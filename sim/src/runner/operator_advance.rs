@@ -151,7 +151,7 @@ impl OperatorAdvance<'_> {
             }
             op.write_contact_body(body);
             let step = start + k;
-            own.step(search, (i, body), step, (step as f64 * dt, dt))
+            own.step(search, (i, body, op.forward()), step, (step as f64 * dt, dt))
         });
         advanced.own = Some(own);
     }

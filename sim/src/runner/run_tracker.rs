@@ -1,10 +1,12 @@
+use glam::DVec2;
+
 use super::sim_operator::StepEvents;
 use super::{
     Event, EventKind, FrameSink, GroundMotionSummary, ObstacleHit, OperatorSummary, SimOperator, Summary, WorstContact,
 };
 use crate::contact::{ContactEvent, ContactEventKind, ContactForces, ContactKey, PairKind, ParticleId};
 use crate::obstacle::ObstacleSet;
-use crate::operator::ParticleKind;
+use crate::operator::{OperatorState, ParticleKind};
 use crate::scenario::ResolvedScenario;
 
 /// Keeps what the summary needs as the run goes: events, peaks, firsts.
@@ -30,10 +32,12 @@ impl RunTracker {
         }
     }
 
-    /// Peaks and events of this step's contacts.
+    /// Peaks and events of this step's contacts, the peaks in each
+    /// operator's body frame at the step: `forward_of(i)` is operator `i`'s
+    /// forward axis then.
     pub(crate) fn contacts(
         &mut self,
-        operators: &[SimOperator],
+        (operators, forward_of): (&[SimOperator], impl Fn(usize) -> DVec2),
         forces: &ContactForces,
         obstacles: &ObstacleSet,
         time_secs: f64,
@@ -43,17 +47,17 @@ impl RunTracker {
             let mut observe = |p: ParticleId| {
                 let i = p.operator as usize;
                 let k = p.kind.index();
-                let op = &operators[i];
+                let forward = forward_of(i);
                 let summary = &mut self.operators[i];
                 match contact.key.pair_kind() {
-                    PairKind::BodyFloor => summary
-                        .peak_floor_impact_n
-                        .get_mut(k)
-                        .observe(op.to_body_frame(forces.floor_n[i][k]), time_secs),
-                    _ => summary
-                        .peak_contact_force_n
-                        .get_mut(k)
-                        .observe(op.to_body_frame(forces.body_n[i][k]), time_secs),
+                    PairKind::BodyFloor => summary.peak_floor_impact_n.get_mut(k).observe(
+                        OperatorState::to_body_frame_along(forward, forces.floor_n[i][k]),
+                        time_secs,
+                    ),
+                    _ => summary.peak_contact_force_n.get_mut(k).observe(
+                        OperatorState::to_body_frame_along(forward, forces.body_n[i][k]),
+                        time_secs,
+                    ),
                 }
             };
             observe(contact.key.first());

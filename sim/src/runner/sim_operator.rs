@@ -190,6 +190,12 @@ impl SimOperator {
         self.trig.to_body_frame(&self.state, v)
     }
 
+    /// Its forward axis `e_f`, the body frame's first: what
+    /// [`Self::to_body_frame`] turns vectors by.
+    pub fn forward(&self) -> DVec2 {
+        self.trig.forward_of(&self.state)
+    }
+
     /// What the contact search needs to know about this operator.
     pub fn contact_body(&self) -> ContactBody {
         let mut body = ContactBody {

@@ -64,6 +64,11 @@ pub struct Simulation {
     listed_moved: Option<(u64, f64)>,
     /// Each block's share of `listed_moved`.
     block_moved_m2: Vec<f64>,
+    /// Inside a window, the forward axis of each operator apart from
+    /// everyone at this step, if it has contacts at it: its state has moved
+    /// on to the window's end, where its heading may differ, and the
+    /// tracker takes the body frame of its forces from here.
+    apart_forward: Vec<Option<DVec2>>,
     operator_steps: u64,
     at_rest: usize,
     pool: Option<Arc<rayon::ThreadPool>>,
@@ -131,6 +136,7 @@ impl Simulation {
             bodies_stale: false,
             listed_moved: None,
             block_moved_m2: Vec::new(),
+            apart_forward: Vec::new(),
             operator_steps: 0,
             at_rest: 0,
             pool: None,
@@ -284,8 +290,16 @@ impl Simulation {
         } else if !window_start {
             self.splice_own_contacts();
         }
+        let (operators, apart_forward) = (&self.operators, &self.apart_forward);
+        let forward_of = |i: usize| {
+            apart_forward
+                .get(i)
+                .copied()
+                .flatten()
+                .unwrap_or_else(|| operators[i].forward())
+        };
         self.tracker
-            .contacts(&self.operators, &self.forces, &self.obstacles, time_secs, sink);
+            .contacts((operators, forward_of), &self.forces, &self.obstacles, time_secs, sink);
         if Frame::is_due(sink, on_output_rate, !self.forces.active.is_empty()) {
             self.fill_frame(on_output_rate);
             sink.frame(&self.frame);

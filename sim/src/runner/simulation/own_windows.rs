@@ -25,9 +25,10 @@ impl Simulation {
         if self.control.apart().is_empty() {
             return;
         }
+        self.apart_forward.resize(self.operators.len(), None);
         for &i in self.control.apart() {
             if let Some(own) = &mut self.advanced[i as usize].own {
-                own.splice_into(i as usize, self.step, &mut self.forces);
+                self.apart_forward[i as usize] = own.splice_into(i as usize, self.step, &mut self.forces);
             }
         }
         self.forces.sort();
@@ -41,6 +42,99 @@ impl Simulation {
             if let Some(own) = &mut self.advanced[i as usize].own {
                 self.contacts.take_back(own);
             }
+            // In step with everyone again: its state is the step's.
+            if let Some(forward) = self.apart_forward.get_mut(i as usize) {
+                *forward = None;
+            }
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use std::path::Path;
+    use std::sync::Arc;
+
+    use super::Simulation;
+    use crate::runner::NullSink;
+    use crate::runner::step_control::StepControl;
+    use crate::scenario::{Furniture, FurnitureKind, LayoutSource, ResolvedScenario, Scenario, bench_workloads};
+
+    /// 64 operators 2 m apart, each 2 mm from a cabinet on its right and
+    /// set off at once towards a goal ahead and to the right: each turns
+    /// at 20°/s (a quarter of a turn takes longer than the run) and brushes
+    /// its cabinet. Taking windows apart from everyone if `takes_apart`.
+    fn turning_beside_cabinets(takes_apart: bool) -> Simulation {
+        let mut scenario = bench_workloads::standing(64, 20_000);
+        scenario.coarse_dt_secs = Some(Scenario::RECOMMENDED_COARSE_DT_SECS);
+        scenario.walk_threshold_gal = 1.0;
+        let LayoutSource::Inline(layout) = &mut scenario.layout else {
+            unreachable!("the bench's layouts are inline");
+        };
+        for (k, op) in scenario.operators.iter_mut().enumerate() {
+            let [x, y] = op.start_m;
+            let hip_radius_m = op.body.hip_radius_m;
+            layout.furniture.push(Furniture {
+                name: format!("cabinet-{k}"),
+                kind: FurnitureKind::Cabinet,
+                centre_m: [x + hip_radius_m + 0.002 + 0.2, y],
+                size_m: [0.4, 1.0, 2.0],
+                yaw_deg: 0.0,
+            });
+            op.heading_deg = Some(0.0);
+            op.goal_m = Some([x + 0.2, y + 0.8]);
+            op.walking_speed_m_s = 0.4;
+            op.body.max_turn_rate_deg_per_s = 20.0;
+        }
+        let scenario = ResolvedScenario::resolve(scenario, Path::new("cabinets.ron")).expect("the scenario resolves");
+        let mut sim = Simulation::new(Arc::new(scenario)).expect("the controllers solve");
+        let steps_per_coarse = sim.control.steps_per_coarse();
+        sim.control = StepControl::new(sim.operators.len(), steps_per_coarse, takes_apart);
+        let pool = rayon::ThreadPoolBuilder::new().num_threads(2).build();
+        sim.set_thread_pool(Arc::new(pool.expect("a pool")));
+        sim
+    }
+
+    /// An operator apart from everyone that turns through its window has
+    /// moved on to the window's end, heading and all, by the steps its
+    /// contacts are spliced into: the peaks in its body frame are those of
+    /// its heading at each step, as when it takes the contact step with
+    /// the others, to the bit.
+    #[test]
+    fn operators_apart_who_turn_give_the_peaks_of_the_contact_step_with_the_others() {
+        let (mut apart, mut together) = (turning_beside_cabinets(true), turning_beside_cabinets(false));
+        let mut turning_apart = 0;
+        while !apart.is_finished() {
+            let window_start = apart.control.is_window_start(apart.step);
+            let headings: Vec<u64> = apart.operators.iter().map(|o| o.state.heading_rad.to_bits()).collect();
+            apart.step(&mut NullSink);
+            together.step(&mut NullSink);
+            if window_start {
+                let turned = |&i: &u32| apart.operators[i as usize].state.heading_rad.to_bits() != headings[i as usize];
+                turning_apart += apart.control.apart().iter().filter(|i| turned(i)).count();
+            }
+        }
+        let (apart, together) = (
+            apart.run(&mut NullSink, u64::MAX, |_| true),
+            together.run(&mut NullSink, u64::MAX, |_| true),
+        );
+        let touched = apart
+            .operators
+            .iter()
+            .filter(|op| op.peak_contact_force_n.hip.magnitude > 0.0);
+        eprintln!(
+            "{turning_apart} windows apart with a turn; {} of 64 touched their cabinet",
+            touched.count()
+        );
+        assert!(turning_apart > 0, "nobody turned in a window apart");
+        assert!(
+            apart
+                .operators
+                .iter()
+                .all(|op| op.peak_contact_force_n.hip.magnitude > 0.0),
+            "someone never touched its cabinet"
+        );
+        let json = |summary| serde_json::to_string(&summary).expect("a summary");
+        assert!(json(apart) == json(together), "the summaries differ");
     }
 }
