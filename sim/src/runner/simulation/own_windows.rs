@@ -56,7 +56,9 @@ mod tests {
     use std::sync::Arc;
 
     use super::Simulation;
+    use crate::operator::{OperatorMode, PlaneState};
     use crate::runner::NullSink;
+    use crate::runner::simulation::window_start::tests::body_bits;
     use crate::runner::step_control::StepControl;
     use crate::scenario::{Furniture, FurnitureKind, LayoutSource, ResolvedScenario, Scenario, bench_workloads};
 
@@ -134,6 +136,84 @@ mod tests {
                 .all(|op| op.peak_contact_force_n.hip.magnitude > 0.0),
             "someone never touched its cabinet"
         );
+        let json = |summary| serde_json::to_string(&summary).expect("a summary");
+        assert!(json(apart) == json(together), "the summaries differ");
+    }
+
+    /// 64 operators 2 m apart through the strong shaking, each pushed at
+    /// the start to fall its own way, every other one beside a cabinet to
+    /// fall against. Taking windows apart from everyone if `takes_apart`.
+    fn pushed_to_fall(takes_apart: bool) -> Simulation {
+        let mut scenario = bench_workloads::standing(64, 40_000);
+        scenario.coarse_dt_secs = Some(Scenario::RECOMMENDED_COARSE_DT_SECS);
+        let LayoutSource::Inline(layout) = &mut scenario.layout else {
+            unreachable!("the bench's layouts are inline");
+        };
+        for (k, op) in scenario.operators.iter().enumerate().filter(|(k, _)| k % 2 == 0) {
+            let [x, y] = op.start_m;
+            layout.furniture.push(Furniture {
+                name: format!("cabinet-{k}"),
+                kind: FurnitureKind::Cabinet,
+                centre_m: [x + 0.5 + 0.2, y],
+                size_m: [0.4, 1.0, 2.0],
+                yaw_deg: 0.0,
+            });
+        }
+        let scenario = ResolvedScenario::resolve(scenario, Path::new("pushed.ron")).expect("the scenario resolves");
+        let mut sim = Simulation::new(Arc::new(scenario)).expect("the controllers solve");
+        for i in 0..64 {
+            let op = sim.operator_mut(i).expect("an operator");
+            let mut state = op.state.clone();
+            let angle = i as f64 * 0.7;
+            let push = |rate_rad_s: f64| PlaneState {
+                theta1_rate_rad_s: rate_rad_s,
+                theta2_rate_rad_s: rate_rad_s,
+                ..PlaneState::default()
+            };
+            let strength_rad_s = 1.0 + 0.4 * (i % 3) as f64;
+            state.sagittal = push(strength_rad_s * angle.cos());
+            state.frontal = push(strength_rad_s * angle.sin());
+            op.set_state(state);
+        }
+        let steps_per_coarse = sim.control.steps_per_coarse();
+        sim.control = StepControl::new(sim.operators.len(), steps_per_coarse, takes_apart);
+        let pool = rayon::ThreadPoolBuilder::new().num_threads(2).build();
+        sim.set_thread_pool(Arc::new(pool.expect("a pool")));
+        sim
+    }
+
+    /// Operators that fall apart from everyone, land on the floor or
+    /// against a cabinet and come to rest in their windows give the
+    /// numbers of the same falls at the contact step with the others: every
+    /// body at every step, and the summary, to the bit.
+    #[test]
+    fn operators_apart_who_fall_give_the_numbers_of_the_contact_step_with_the_others() {
+        let (mut apart, mut together) = (pushed_to_fall(true), pushed_to_fall(false));
+        let mut falling_apart = 0;
+        while !apart.is_finished() {
+            // A window: its start, then the steps inside it.
+            for sim in [&mut apart, &mut together] {
+                sim.step(&mut NullSink);
+                while !sim.is_finished() && !sim.control.is_window_start(sim.step) {
+                    sim.step(&mut NullSink);
+                }
+            }
+            let falling = |&i: &u32| apart.operators[i as usize].state.mode != OperatorMode::Standing;
+            falling_apart += apart.control.apart().iter().filter(|i| falling(i)).count();
+            assert_eq!(apart.step, together.step);
+            assert!(
+                body_bits(&apart) == body_bits(&together),
+                "the bodies differ at step {}",
+                apart.step
+            );
+        }
+        let (apart, together) = (
+            apart.run(&mut NullSink, u64::MAX, |_| true),
+            together.run(&mut NullSink, u64::MAX, |_| true),
+        );
+        let fell = apart.operators.iter().filter(|op| op.fell).count();
+        let against = apart.operators.iter().filter(|op| op.worst_obstacle.is_some()).count();
+        eprintln!("{falling_apart} windows apart falling or down; {fell} of 64 fell, {against} against a cabinet");
         let json = |summary| serde_json::to_string(&summary).expect("a summary");
         assert!(json(apart) == json(together), "the summaries differ");
     }

@@ -199,7 +199,7 @@ type FusedBlock<'a> = (
 );
 
 #[cfg(test)]
-mod tests {
+pub(super) mod tests {
     use std::path::Path;
     use std::sync::Arc;
 
@@ -223,7 +223,7 @@ mod tests {
     }
 
     /// Every body's particle positions and velocities, as bits.
-    fn body_bits(sim: &Simulation) -> Vec<u64> {
+    pub(in crate::runner::simulation) fn body_bits(sim: &Simulation) -> Vec<u64> {
         let body = |b: &crate::contact::ContactBody| [b.position_m, b.velocity_m_s];
         let values = sim.bodies.iter().flat_map(body).flatten().flat_map(|v| v.to_array());
         values.map(f64::to_bits).collect()
