@@ -52,15 +52,11 @@ impl Simulation {
 
 #[cfg(test)]
 mod tests {
-    use std::path::Path;
-    use std::sync::Arc;
-
     use super::Simulation;
     use crate::operator::{OperatorMode, PlaneState};
     use crate::runner::NullSink;
-    use crate::runner::simulation::window_start::tests::body_bits;
-    use crate::runner::step_control::StepControl;
-    use crate::scenario::{Furniture, FurnitureKind, LayoutSource, ResolvedScenario, Scenario, bench_workloads};
+    use crate::runner::simulation::window_start::tests::{body_bits, simulation_of};
+    use crate::scenario::{Furniture, FurnitureKind, LayoutSource, bench_workloads};
 
     /// 64 operators 2 m apart, each 2 mm from a cabinet on its right and
     /// set off at once towards a goal ahead and to the right: each turns
@@ -68,7 +64,6 @@ mod tests {
     /// its cabinet. Taking windows apart from everyone if `takes_apart`.
     fn turning_beside_cabinets(takes_apart: bool) -> Simulation {
         let mut scenario = bench_workloads::standing(64, 20_000);
-        scenario.coarse_dt_secs = Some(Scenario::RECOMMENDED_COARSE_DT_SECS);
         scenario.walk_threshold_gal = 1.0;
         let LayoutSource::Inline(layout) = &mut scenario.layout else {
             unreachable!("the bench's layouts are inline");
@@ -88,13 +83,7 @@ mod tests {
             op.walking_speed_m_s = 0.4;
             op.body.max_turn_rate_deg_per_s = 20.0;
         }
-        let scenario = ResolvedScenario::resolve(scenario, Path::new("cabinets.ron")).expect("the scenario resolves");
-        let mut sim = Simulation::new(Arc::new(scenario)).expect("the controllers solve");
-        let steps_per_coarse = sim.control.steps_per_coarse();
-        sim.control = StepControl::new(sim.operators.len(), steps_per_coarse, takes_apart);
-        let pool = rayon::ThreadPoolBuilder::new().num_threads(2).build();
-        sim.set_thread_pool(Arc::new(pool.expect("a pool")));
-        sim
+        simulation_of(scenario, 2, takes_apart)
     }
 
     /// An operator apart from everyone that turns through its window has
@@ -145,7 +134,6 @@ mod tests {
     /// fall against. Taking windows apart from everyone if `takes_apart`.
     fn pushed_to_fall(takes_apart: bool) -> Simulation {
         let mut scenario = bench_workloads::standing(64, 40_000);
-        scenario.coarse_dt_secs = Some(Scenario::RECOMMENDED_COARSE_DT_SECS);
         let LayoutSource::Inline(layout) = &mut scenario.layout else {
             unreachable!("the bench's layouts are inline");
         };
@@ -159,8 +147,7 @@ mod tests {
                 yaw_deg: 0.0,
             });
         }
-        let scenario = ResolvedScenario::resolve(scenario, Path::new("pushed.ron")).expect("the scenario resolves");
-        let mut sim = Simulation::new(Arc::new(scenario)).expect("the controllers solve");
+        let mut sim = simulation_of(scenario, 2, takes_apart);
         for i in 0..64 {
             let op = sim.operator_mut(i).expect("an operator");
             let mut state = op.state.clone();
@@ -175,10 +162,6 @@ mod tests {
             state.frontal = push(strength_rad_s * angle.sin());
             op.set_state(state);
         }
-        let steps_per_coarse = sim.control.steps_per_coarse();
-        sim.control = StepControl::new(sim.operators.len(), steps_per_coarse, takes_apart);
-        let pool = rayon::ThreadPoolBuilder::new().num_threads(2).build();
-        sim.set_thread_pool(Arc::new(pool.expect("a pool")));
         sim
     }
 

@@ -211,9 +211,18 @@ pub(super) mod tests {
     /// The bench crowd of 1000 for `steps` contact steps under step control,
     /// on `threads` threads, taking windows apart from everyone if `takes_apart`.
     fn crowd_of_1000(steps: u64, threads: usize, takes_apart: bool) -> Simulation {
-        let mut scenario = bench_workloads::crowd(1000, steps);
+        simulation_of(bench_workloads::crowd(1000, steps), threads, takes_apart)
+    }
+
+    /// `scenario` under step control on `threads` threads, taking windows
+    /// apart from everyone if `takes_apart`, whatever its size.
+    pub(in crate::runner::simulation) fn simulation_of(
+        mut scenario: Scenario,
+        threads: usize,
+        takes_apart: bool,
+    ) -> Simulation {
         scenario.coarse_dt_secs = Some(Scenario::RECOMMENDED_COARSE_DT_SECS);
-        let scenario = ResolvedScenario::resolve(scenario, Path::new("crowd.ron")).expect("the crowd resolves");
+        let scenario = ResolvedScenario::resolve(scenario, Path::new("test.ron")).expect("the scenario resolves");
         let mut sim = Simulation::new(Arc::new(scenario)).expect("the controllers solve");
         let steps_per_coarse = sim.control.steps_per_coarse();
         sim.control = StepControl::new(sim.operators.len(), steps_per_coarse, takes_apart);
