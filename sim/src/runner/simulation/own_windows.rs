@@ -58,10 +58,10 @@ mod tests {
     use crate::runner::simulation::window_start::tests::{body_bits, simulation_of};
     use crate::scenario::{Furniture, FurnitureKind, LayoutSource, bench_workloads};
 
-    /// 64 operators 2 m apart, each 2 mm from a cabinet on its right and
-    /// set off at once towards a goal ahead and to the right: each turns
-    /// at 20°/s (a quarter of a turn takes longer than the run) and brushes
-    /// its cabinet. Taking windows apart from everyone if `takes_apart`.
+    /// 64 operators 2 m apart, each facing a cabinet 2 mm ahead of its hip
+    /// and set off at once towards a goal ahead and to the left: each turns
+    /// left at 20°/s (its 76° turn takes longer than the run) as its hip
+    /// brushes the cabinet. Taking windows apart from everyone if `takes_apart`.
     fn turning_beside_cabinets(takes_apart: bool) -> Simulation {
         let mut scenario = bench_workloads::standing(64, 20_000);
         scenario.walk_threshold_gal = 1.0;
@@ -168,7 +168,7 @@ mod tests {
     /// Operators that fall apart from everyone, land on the floor or
     /// against a cabinet and come to rest in their windows give the
     /// numbers of the same falls at the contact step with the others: every
-    /// body at every step, and the summary, to the bit.
+    /// body at every window start, and the summary, to the bit.
     #[test]
     fn operators_apart_who_fall_give_the_numbers_of_the_contact_step_with_the_others() {
         let (mut apart, mut together) = (pushed_to_fall(true), pushed_to_fall(false));
