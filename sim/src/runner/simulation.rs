@@ -16,6 +16,8 @@ use crate::obstacle::ObstacleSet;
 use crate::operator::ParticleKind;
 use crate::scenario::ResolvedScenario;
 
+#[cfg(test)]
+mod apart_tests;
 mod own_windows;
 mod window_start;
 
