@@ -138,8 +138,7 @@ impl NeighbourLists {
     /// `limit_m` since the lists were made; the lists must be of the bodies
     /// ([`Self::are_of`]).
     pub(crate) fn has_moved_beyond(&self, i: usize, body: &ContactBody, limit_m: f64) -> bool {
-        let limit_m2 = limit_m * limit_m;
-        moved_each_m2(body, &self.listed_at_m[i]).any(|d2| d2 > limit_m2)
+        moved_beyond(body, &self.listed_at_m[i], limit_m * limit_m)
     }
 
     fn moved_beyond(&self, bodies: &[ContactBody], limit_m: f64) -> bool {
@@ -148,7 +147,7 @@ impl NeighbourLists {
             || bodies
                 .iter()
                 .zip(&self.listed_at_m)
-                .any(|(body, listed)| moved_each_m2(body, listed).any(|d2| d2 > limit_m2))
+                .any(|(body, listed)| moved_beyond(body, listed, limit_m2))
     }
 
     /// Makes the lists again for the bodies as they are.
@@ -275,6 +274,13 @@ impl NeighbourLists {
 #[inline]
 pub(super) fn moved_each_m2<'a>(body: &'a ContactBody, listed: &'a [DVec3; 3]) -> impl Iterator<Item = f64> + 'a {
     body.position_m.iter().zip(listed).map(|(p, q)| p.distance_squared(*q))
+}
+
+/// Whether a particle of `body` is more than `√limit_m2` from where it was
+/// `listed`.
+#[inline]
+pub(super) fn moved_beyond(body: &ContactBody, listed: &[DVec3; 3], limit_m2: f64) -> bool {
+    moved_each_m2(body, listed).any(|d2| d2 > limit_m2)
 }
 
 /// Appends the obstacles within the skin of each of operator `op`'s

@@ -2,7 +2,7 @@ use glam::{DVec2, DVec3};
 
 use super::contact_record::ContactRecord;
 use super::contact_search::{floor_touches, obstacle_touch};
-use super::neighbour_lists::{moved_each_m2, obstacles_near};
+use super::neighbour_lists::{moved_beyond, obstacles_near};
 use super::touch::Touch;
 use super::touch_resolution::{self, Resolver};
 use super::{ActiveContact, ContactBody, ContactEvent, ContactForces, ContactKey, ContactParams, NeighbourLists};
@@ -100,7 +100,7 @@ impl OwnContacts {
         // the set would make them again, and this operator makes its own.
         let limit_m = 0.5 * lists.skin_m();
         let stale = match &self.candidates_at_m {
-            Some(at) => moved_each_m2(body, at).any(|d2| d2 > limit_m * limit_m),
+            Some(at) => moved_beyond(body, at, limit_m * limit_m),
             None => lists.has_moved_beyond(i, body, limit_m),
         };
         if stale {

@@ -18,9 +18,10 @@ pub(super) struct Resolved {
 /// Resolves `touches`, this step's contacts in key order, against the last
 /// step's histories into this step's (MODEL.md §4), and yields each touch
 /// in key order with its forces, putting the events of contacts that begin
-/// and end into `events` in key order. The whole contact set and an operator that takes its window apart from everyone
-/// (docs/step-control.md) both resolve this way, so a contact's numbers are
-/// the same whichever does it. An iterator, not a callback, so that each
+/// and end into `events` in key order. The whole contact set and an
+/// operator that takes its window apart from everyone (docs/step-control.md)
+/// both resolve this way, so a contact's numbers are the same whichever
+/// does it. An iterator, not a callback, so that each
 /// caller's use of a contact is inlined into its own loop.
 pub(super) struct Resolver<'a, 'r> {
     old: std::iter::Peekable<std::slice::Iter<'a, ContactRecord>>,
